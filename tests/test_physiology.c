@@ -14,7 +14,13 @@
  *     3-25 L/min, PACO2 25-70 mmHg) and does not drift (as 2);
  *   4 the awake healthy volunteer at rest breathes like its population
  *     (PaCO2, VT, RR; sources and tolerances at the test);
- *   5 the COPD patient breathes as stable COPD (PaCO2, RR, VT; the same).
+ *   5 the COPD patient breathes as stable COPD (PaCO2, RR, VT; the same);
+ *   6 settle, then measure (V-3's steady VE, V-5's pattern; sim.h vc_settle):
+ *     vc_simulate of vc_settle's scenario runs what vc_simulate runs after
+ *     its own phase (the same steps and outputs), and at the V-3 step of 6 %
+ *     inspired CO2 through the mouthpiece, after a converged phase, VE over
+ *     the first 5 min is within 5 % (the bound of 2) of VE over minutes
+ *     25-30, so a 5-min window after the phase reads the steady state.
  * Tolerances: the settle phase stops when the trends of the 30-s window means
  * (10 min of tissue-store time each) over 6 windows are at most 0.05 mmHg
  * PACO2, 0.25 mmHg PAO2 and 1 % VE per window (params.h, VC_SETTLE_*), so a
@@ -231,6 +237,53 @@ static void test_copd_stable(void **state)
   assert_true(r.vt >= 0.3);
 }
 
+/* ------------------------------------------------------------------ 6 */
+
+#define STEADY_WINDOW 300.0  /* s, V-3's steady_window */
+#define STEADY_LONG 1800.0   /* s, V-3's steady_duration */
+
+typedef struct inspired {
+  double v[2], dt; /* L inspired in [0, window) and [long - window, long) */
+} inspired;
+
+static int inspired_sample(void *ctx, const vc_record *r)
+{
+  inspired *d = ctx;
+  int w = r->t < STEADY_WINDOW ? 0 : r->t >= STEADY_LONG - STEADY_WINDOW ? 1 : -1;
+  if (w >= 0) d->v[w] += fmax(r->o->flow, 0.0) * d->dt;
+  return 0;
+}
+
+static void test_settle_then_measure(void **state)
+{
+  (void)state;
+  if (!vc_test_full()) skip(); /* a cohort or settle study: plain and ASan runs only */
+  vc_scenario *s = load("validation/patients/healthy.yaml", MOUTHPIECE, 1), *settled = malloc(sizeof *settled);
+  assert_non_null(settled);
+  s->gas.fico2 = 0.06;
+  s->duration = STEADY_LONG;
+  vc_error err = {0};
+  vc_sim_stats phase, st, whole;
+  if (vc_settle(s, settled, &phase, &err)) fail_msg("settle: %s", err.message);
+  assert_int_equal(phase.settled, 1);
+  assert_int_equal(phase.settle_converged, 1);
+  assert_int_equal(settled->n_initial > 0, 1);
+  inspired a = {.dt = 1.0 / s->output_rate}, b = a;
+  vc_sink sa = {inspired_sample, NULL, &a}, sb = {inspired_sample, NULL, &b};
+  if (vc_simulate(settled, &sa, &st, &err)) fail_msg("run: %s", err.message);
+  if (vc_simulate(s, &sb, &whole, &err)) fail_msg("whole: %s", err.message);
+  assert_int_equal(st.settled, 0); /* an initial state given: no second phase */
+  assert_int_equal(st.steps, whole.steps);
+  assert_true(a.v[0] == b.v[0] && a.v[1] == b.v[1]);
+  assert_int_equal(whole.settle_steps, phase.settle_steps);
+  double ve_first = 60.0 * a.v[0] / STEADY_WINDOW, ve_last = 60.0 * a.v[1] / STEADY_WINDOW;
+  print_message("[6 %% CO2] settle %.0f s; VE first 5 min %.2f, minutes 25-30 %.2f L/min\n", phase.settle_time,
+                ve_first, ve_last);
+  assert_true(LESS(fabs(ve_first - ve_last) / ve_last, 0.05));
+  free(settled);
+  free(s);
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
@@ -239,6 +292,7 @@ int main(void)
       cmocka_unit_test(test_patients_breathe_and_settle),
       cmocka_unit_test(test_healthy_at_rest),
       cmocka_unit_test(test_copd_stable),
+      cmocka_unit_test(test_settle_then_measure),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

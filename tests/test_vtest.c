@@ -736,7 +736,6 @@ static void unit_one_not_printed(void **state)
 static void cohort_mean_reported(void **state)
 {
   (void)state;
-  if (!vc_test_plain()) skip(); /* a cohort study of minutes: the plain run only */
   vc_qoi q = qoi_mmhg(0);
   double members[4] = {39.0, 40.0, 41.0, 40.0};
   vc_vpoint pt = {.x = NAN, .model = 40.0, .y = 41.0, .lower = NAN, .upper = NAN, .sd = 2.0, .n = 8,
@@ -756,6 +755,37 @@ static void cohort_mean_reported(void **state)
   vc_rule_apply(&ci, &q, &s, &o);
   assert_int_equal(o.verdict, VC_VERDICT_FAIL);
   assert_non_null(strstr(o.reason, "[0 members, 3 excluded"));
+}
+
+/* A cohort median (V-6's median AI) is reported as the median, with the
+ * order-statistic interval of the median, not the mean's. */
+static void cohort_median_reported(void **state)
+{
+  (void)state;
+  vc_qoi q = qoi_mmhg(0);
+  double members[10] = {9.0, 1.0, 2.0, 30.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0};
+  vc_vpoint pt = {.x = NAN, .model = 5.5, .y = 4.0, .lower = 3.0, .upper = 6.0, .sd = NAN, .n = 20,
+                  .nmember = 10, .member = members, .median = 1};
+  double lo, hi;
+  vc_vpoint_mc95(&pt, &lo, &hi);
+  /* m = 10: P(Bin(10, 1/2) <= 1) = 11/1024 <= 0.025 < P(<= 2) = 56/1024, so l = 2: [x(2), x(9)] */
+  VC_ASSERT_NEAR(lo, 2.0, 0.0);
+  VC_ASSERT_NEAR(hi, 9.0, 0.0);
+  vc_rule iqr = {.kind = VC_RULE_INSIDE_IQR};
+  vc_vseries s = {.n = 1, .pt = &pt, .population = VC_POP_COHORT, .events = -1, .excluded = 0};
+  vc_outcome o;
+  vc_rule_apply(&iqr, &q, &s, &o);
+  assert_int_equal(o.verdict, VC_VERDICT_PASS);
+  assert_non_null(strstr(o.reason, "cohort median 5.5 mmHg (95 % MC 2 to 9)"));
+  pt.median = 0; /* the same members as a mean: 7.5 -/+ t(0.975, 9) SD / sqrt(10) */
+  vc_vpoint_mc95(&pt, &lo, &hi);
+  VC_ASSERT_NEAR(lo + hi, 15.0, 1e-12);
+  double five[5] = {1.0, 2.0, 3.0, 4.0, 5.0};
+  pt.median = 1; /* m = 5: no rank gives 95 % */
+  pt.nmember = 5;
+  pt.member = five;
+  vc_vpoint_mc95(&pt, &lo, &hi);
+  assert_true(isnan(lo) && isnan(hi));
 }
 
 /* The comparator name of a QoI: its name with every character but letters and digits replaced by '_'. */
@@ -922,9 +952,10 @@ static void population_centre_steps(void **state)
   rm_tree(root);
 }
 
-/* VT, RR, MV, P0.1 (V-5) on a cohort, PS 4.8 and 10.8 cmH2O, 180 s each, pattern over the last 90 s,
- * three occlusions of each kind (with the settle phase one end-expiratory hold can miss every
- * neural onset, and P0.1 is NaN); the comparators +-10 % of the cohort's means. Faults: sedation
+/* VT, RR, MV, P0.1 (V-5) on a cohort, PS 4.8 and 10.8 cmH2O, settled and run for 90 s (180 s where
+ * the settle phase does not converge), three occlusions of each kind; the end-expiratory ones of 6 s,
+ * since a PS hold begins 0.3 s into expiration (t_refractory) and one of V-5's 3 s misses the next
+ * neural onset of a member whose expiration is longer (its P0.1 NaN, counted as outside); the comparators +-10 % of the cohort's means. Faults: sedation
  * raised 0 -> 0.9 (rho_sed) must fail RR, MV and P0.1; the lung elastance doubled (13 -> 26 mmHg/L)
  * VT. Raised by half (19.5) it no longer fails since the settle phase: the centre restores VT to
  * 0.703 L, inside the +-10 % band, so +50 % is below what this check detects. Pplat has no self-check: under PS the model yields no held plateau (Pplat_hold NaN at every step,
@@ -942,7 +973,7 @@ static void population_ps_sweep(void **state)
       {"validation/patients/healthy.yaml", "e_lung:\n    value: 13", "e_lung:\n    value: 26", "VT"}};
   population_fault("ventcred: validation_test\nid: V-11\ntitle: t\nmodel: PDM\ncategory: 5\nrequirements: [AWP-C1]\n"
                    "scenarios: [validation/patients/healthy.yaml, validation/ventilators/ps10-peep5.yaml]\n"
-                   "kind: ps_sweep\nparameters: {ps: \"4.8 10.8\", duration: \"180\", average: \"90\", holds: \"3\"}\n"
+                   "kind: ps_sweep\nparameters: {ps: \"4.8 10.8\", duration: \"180\", average: \"90\", holds: \"3\", p01_hold: \"6\"}\n"
                    COHORT_POP COHORT_RULES "qois:\n"
                    "  - {name: VT, unit: L, window: w, statistic: s, manoeuvre: none, comparators: [V-11.VT]}\n"
                    "  - {name: RR, unit: 1/min, window: w, statistic: s, manoeuvre: none, comparators: [V-11.RR]}\n"
@@ -1073,6 +1104,7 @@ int main(void)
       cmocka_unit_test(cohort_size_from_targets),
       cmocka_unit_test(unit_one_not_printed),
       cmocka_unit_test(cohort_mean_reported),
+      cmocka_unit_test(cohort_median_reported),
       cmocka_unit_test(population_centre_steps),
       cmocka_unit_test(population_ps_sweep),
       cmocka_unit_test(population_passive_mechanics),

@@ -6,6 +6,9 @@ category: 5
 requirements: [AWP-P5]
 scenarios: [validation/patients/healthy.yaml, validation/ventilators/mouthpiece.yaml]
 kind: centre_steps
+parameters:
+  steady_window: "300"            # s, the steady-VE window after the settle phase
+  steady_duration: "1800"         # s, the run whose last steady_window s are read where the settle phase did not converge
 population:
   kind: cohort
   spec: validation/cohorts/awake-volunteers.yaml
@@ -45,7 +48,7 @@ qois:
      statistic: "mean expiratory VT", manoeuvre: none, comparators: [V-3.hypoxia_VT]}
   - name: steady VE
     unit: L/min
-    window: "the last 5 min of 30 min at each inspired CO2"
+    window: "at each inspired CO2, the 5 min after the settle phase converged (README, Initial state); the last 5 min of 30 min where it did not"
     statistic: "sum of VT over the window per minute"
     manoeuvre: none
     comparators: [V-3.steady_CO2_VE]

@@ -69,6 +69,14 @@ VC_API const char *vc_event_name(vc_event_kind k);
  * of its own, once; a handler the program installs is never replaced. */
 VC_API int vc_simulate(const vc_scenario *s, const vc_sink *sink, vc_sim_stats *stats, vc_error *err);
 
+/* The settle phase of vc_simulate alone (params.h, VC_SETTLE_*): *out is s
+ * with the settled state as its initial state (so vc_simulate of *out runs
+ * exactly what vc_simulate of s runs after its settle phase); the phase's
+ * figures go to stats (settled 0, and *out = *s, when s has no settle phase:
+ * settle off, no gas exchange, or an initial state given). Lets a caller
+ * choose its run from whether the phase converged; out may not alias s. */
+VC_API int vc_settle(const vc_scenario *s, vc_scenario *out, vc_sim_stats *stats, vc_error *err);
+
 /* Progress of a run: the simulated time t reached of t_end. */
 typedef void (*vc_progress_fn)(void *ctx, double t, double t_end);
 #define VC_PROGRESS_CALLS 1000 /* calls per run at most, about every 1/1000 of the duration, and one at the end */

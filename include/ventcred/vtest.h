@@ -170,6 +170,7 @@ typedef struct vc_vpoint {
   double y, lower, upper, sd, n;
   size_t nmember;    /* cohort: values of each member at this point */
   const double *member;
+  int median;        /* cohort: model is the members' median (else their mean) */
 } vc_vpoint;
 
 /* The measurement of one QoI against one comparator. */
@@ -183,8 +184,12 @@ typedef struct vc_vseries {
                                points carry members), -1: not a drawn cohort */
 } vc_vseries;
 
-/* The 95 % Monte Carlo interval of a cohort point's mean: the members'
- * finite values' mean -/+ t(0.975, m - 1) SD / sqrt(m); NaN for fewer than 2. */
+/* The 95 % Monte Carlo interval of a cohort point's statistic over the
+ * members' m finite values: of the mean, mean -/+ t(0.975, m - 1) SD / sqrt(m);
+ * of the median (p->median), the distribution-free order-statistic interval
+ * [x(l), x(m + 1 - l)], l the largest rank with P(Bin(m, 1/2) <= l - 1) <=
+ * 0.025 (Conover, Practical Nonparametric Statistics, 3rd ed., 1999, §3.2).
+ * NaN for fewer than 2 values, and for a median whose m gives no such l (m < 6). */
 VC_API void vc_vpoint_mc95(const vc_vpoint *p, double *lo, double *hi);
 
 /* Agreement metrics over the points with a finite model value and y. */

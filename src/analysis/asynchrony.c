@@ -364,6 +364,18 @@ static int track_dip(vc_async *a, double t, double flow, vc_error *err)
   return 0;
 }
 
+/* A pressurisation starts (or restarts after a split) at t: its peak Paw and flow tracked from here. */
+static void insp_start(vc_async *a, double t, double paw, double flow)
+{
+  a->insp = 1;
+  a->insp_pmax = paw;
+  a->insp_qpeak = flow;
+  a->insp_tpeak = t;
+  a->insp_accel = 0;
+  a->insp_fall = 0.0;
+  a->insp_tknee = NAN;
+}
+
 /* Follows Paw through a flow inspiration (from an upward crossing of q_on
  * until flow turns expiratory) and records each second pressurisation. */
 static int track_pressurisation(vc_async *a, double t, double paw, double flow, vc_error *err)
@@ -381,13 +393,7 @@ static int track_pressurisation(vc_async *a, double t, double paw, double flow, 
   }
   if (a->insp == 0) {
     if (!(a->flow0 < a->set.breath.q_on && flow >= a->set.breath.q_on)) return 0;
-    a->insp = 1;
-    a->insp_pmax = paw;
-    a->insp_qpeak = flow;
-    a->insp_tpeak = t;
-    a->insp_accel = 0;
-    a->insp_fall = 0.0;
-    a->insp_tknee = NAN;
+    insp_start(a, t, paw, flow);
   }
   if (a->insp == 1) {
     if (paw > a->insp_pmax) a->insp_pmax = paw;
@@ -418,13 +424,7 @@ static int track_pressurisation(vc_async *a, double t, double paw, double flow, 
     if (!sp) return VC_ENOMEM;
     sp->t_fall = a->insp_tfall;
     sp->t_re = a->insp_tmin;
-    a->insp = 1;
-    a->insp_pmax = paw;
-    a->insp_qpeak = flow;
-    a->insp_tpeak = t;
-    a->insp_accel = 0;
-    a->insp_fall = 0.0;
-    a->insp_tknee = NAN;
+    insp_start(a, t, paw, flow);
   }
   return 0;
 }

@@ -380,6 +380,7 @@ int vc_kind_cohort_asynchrony(vc_vrun *run, vc_error *err)
          t_breaths ? (double)t_doubles / t_breaths : NAN, NULL, doubles}};
     for (size_t k = 0; !rc && k < 5; k++) {
       rc = vc_vrun_add(run, q[k].name, NAN, NAN, q[k].model, q[k].members, q[k].members ? n : 0, err);
+      if (q[k].members) vc_vrun_median(run, q[k].name);
       vc_vrun_events(run, q[k].name, (long)q[k].ev);
       vc_table_add_row(&vt);
       vc_table_text(&vt, 0, q[k].name);

@@ -15,12 +15,17 @@
  *   time x − D_k, D_k the shift of its step from the comparators' alignment
  *   rule (vc_v3_shift on the ventilation curve, 300 s look-back, rise
  *   > 1 L/min). QoIs "<protocol> VE|RR|VT".
- * centre_steps, steady CO2 response (Int J Sports Exerc Med 1:014): VE over
- *   the last 5 min of 30 min at each FiCO2 of the comparator. QoI "steady VE".
+ * centre_steps, steady CO2 response (Int J Sports Exerc Med 1:014): VE at
+ *   steady state at each FiCO2 of the comparator: the settle phase (sim.h
+ *   vc_settle) at that FiCO2, then VE over the steady_window s (300) that
+ *   follow it; where the phase did not converge, over the last
+ *   steady_window s of steady_duration s (1800). QoI "steady VE".
  * ps_sweep (Ann Intensive Care 2023, Table 1; comparators/annicu2023): PS at
  *   the table's steps (parameter ps, cmH2O) over PEEP (parameter peep, 7.8
- *   cmH2O), duration s each (600); VT, RR and MV are means over the last
- *   'average' s (240) from the breaths. Then, as the comparator measured:
+ *   cmH2O), each settled (vc_settle) and then run for 'average' s (240),
+ *   or for duration s (600) where the settle phase did not converge; VT, RR
+ *   and MV are means over the breaths of the last 'average' s of that run
+ *   (so after a converged phase, of the whole run). Then, as the comparator measured:
  *   Pplat by end-inspiratory occlusions (pplat_hold s, 0.5; breaths.h
  *   Pplat_hold, the effort present at the hold included) and P0.1 by
  *   end-expiratory occlusions (p01_hold s, 3): Paw(onset + 0.1 s) − Paw(onset)
@@ -128,6 +133,14 @@ static int simulate(const vc_scenario *s, probe *p, vc_error *err)
   if (!rc) rc = vc_simulate(s, &sink, NULL, err);
   if (p->oom) rc = vc_error_set(err, VC_ENOMEM, NULL, 0, 0, "out of memory");
   return rc;
+}
+
+/* Length of the run after a settle phase with figures st: the measurement
+ * window alone when the phase converged (the run starts at steady state),
+ * else the long run whose end is measured. */
+static double settled_run(const vc_sim_stats *st, double window, double duration)
+{
+  return st->settled && st->settle_converged ? window : duration;
 }
 
 /* The window quantities (breaths.h) of the breaths starting in [t0, t1). */
@@ -324,24 +337,33 @@ static int run_v3(vc_vrun *run, const vc_scenario *base, vc_error *err)
 
 static int run_v3_steady(vc_vrun *run, const vc_scenario *base, vc_error *err)
 {
-  static const char *const names[] = {"FICO2", "VE"};
-  static const char *const units[] = {"1", "L/min"};
+  static const char *const names[] = {"FICO2", "VE", "settle_converged", "run"};
+  static const char *const units[] = {"1", "L/min", "1", "s"};
   const vc_comparator *c = vc_vrun_comparator(run, "steady VE");
   if (!c) return 0;
   int quick = vc_vrun_quick(run);
-  vc_scenario *s = malloc(sizeof *s);
-  int rc = s ? 0 : vc_error_set(err, VC_ENOMEM, NULL, 0, 0, "out of memory");
-  vc_table t = {.ncol = 2};
+  double t_win, t_long;
+  int rc = vc_vrun_num(run, "steady_window", quick ? 120.0 : 300.0, &t_win, err);
+  if (!rc) rc = vc_vrun_num(run, "steady_duration", quick ? 300.0 : 1800.0, &t_long, err);
+  if (!rc && !(t_win > 0.0 && t_win <= t_long))
+    rc = vc_error_set(err, VC_ERANGE, vc_vrun_test(run)->path, vc_vrun_test(run)->kind_line, 0,
+                      "centre_steps: needs 0 < steady_window <= steady_duration");
+  vc_scenario *s = malloc(2 * sizeof *s), *b = s + 1;
+  if (!rc && !s) rc = vc_error_set(err, VC_ENOMEM, NULL, 0, 0, "out of memory");
+  vc_table t = {.ncol = 4};
   for (size_t i = 0; !rc && i < c->nrow; i++) {
     double fico2 = c->col[VC_ROLE_X][i];
-    *s = *base;
-    s->n_changes = 0;
-    s->gas.fico2 = fico2;
-    s->duration = quick ? 300.0 : 1800.0;
+    *b = *base;
+    b->n_changes = 0;
+    b->gas.fico2 = fico2;
+    vc_sim_stats st;
+    rc = vc_settle(b, s, &st, err);
+    if (rc) break;
+    s->duration = settled_run(&st, t_win, t_long);
     probe p;
     rc = simulate(s, &p, err);
     vc_breath_summary m;
-    if (!rc) window(&p, s->duration - (quick ? 120.0 : 300.0), s->duration, &m);
+    if (!rc) window(&p, s->duration - t_win, s->duration, &m);
     probe_free(&p);
     if (rc) break;
     double ve = m.mv / 60.0; /* L/s */
@@ -351,6 +373,8 @@ static int run_v3_steady(vc_vrun *run, const vc_scenario *base, vc_error *err)
     vc_table_add_row(&t);
     vc_table_num(&t, 0, fico2, VC_TABLE_SIG, 3);
     vc_table_num(&t, 1, ve * 60.0, VC_TABLE_FIXED, 2);
+    vc_table_int(&t, 2, st.settle_converged);
+    vc_table_num(&t, 3, s->duration, VC_TABLE_SIG, 6);
     if (!rc) rc = vc_table_status(&t, err);
   }
   if (!rc) rc = write_named(run, "steady", &t, names, units, err);
@@ -402,23 +426,24 @@ int vc_kind_ps_sweep(vc_vrun *run, vc_error *err)
   enum { NQ = 5 };
   static const char *const qname[NQ] = {"VT", "RR", "MV", "Pplat", "P0.1"};
   static const char *const names[] = {"PS", "VT", "RR", "MV", "Pplat_hold", "n_pplat_holds", "P0.1_occlusion",
-                                      "n_p01_occlusions", "Pplat_model", "P0.1_pmus"};
-  static const char *const units[] = {"cmH2O", "L", "1/min", "L/min", "cmH2O", "1", "cmH2O", "1", "cmH2O", "cmH2O"};
+                                      "n_p01_occlusions", "Pplat_model", "P0.1_pmus", "settle_converged", "run"};
+  static const char *const units[] = {"cmH2O", "L", "1/min", "L/min", "cmH2O", "1", "cmH2O", "1", "cmH2O", "cmH2O",
+                                      "1", "s"};
   static const double ps_def[] = {1.8, 4.8, 7.8, 10.8, 13.8};
-  double ps_cm[32], peep_cm, t_run, t_avg, hold_i, hold_e, gap, nh;
+  double ps_cm[32], peep_cm, t_long, t_avg, hold_i, hold_e, gap, nh;
   size_t nps;
   int quick = vc_vrun_quick(run);
-  vc_scenario *base = malloc(sizeof *base), *s = malloc(sizeof *s);
-  int rc = base && s ? 0 : vc_error_set(err, VC_ENOMEM, NULL, 0, 0, "out of memory");
+  vc_scenario *base = malloc(3 * sizeof *base), *b = base + 1, *s = base + 2;
+  int rc = base ? 0 : vc_error_set(err, VC_ENOMEM, NULL, 0, 0, "out of memory");
   if (!rc) rc = vc_vrun_list(run, "ps", ps_def, 5, ps_cm, 32, &nps, err);
   if (!rc) rc = vc_vrun_num(run, "peep", 7.8, &peep_cm, err);
-  if (!rc) rc = vc_vrun_num(run, "duration", quick ? 240.0 : 600.0, &t_run, err);
+  if (!rc) rc = vc_vrun_num(run, "duration", quick ? 240.0 : 600.0, &t_long, err);
   if (!rc) rc = vc_vrun_num(run, "average", quick ? 120.0 : 240.0, &t_avg, err);
   if (!rc) rc = vc_vrun_num(run, "pplat_hold", 0.5, &hold_i, err);
   if (!rc) rc = vc_vrun_num(run, "p01_hold", 3.0, &hold_e, err);
   if (!rc) rc = vc_vrun_num(run, "hold_gap", 20.0, &gap, err);
   if (!rc) rc = vc_vrun_num(run, "holds", quick ? 2.0 : 4.0, &nh, err);
-  if (!rc && !(t_avg > 0.0 && t_avg <= t_run && hold_i > 0.0 && hold_e > 0.1 && gap > hold_e && nh >= 1.0 &&
+  if (!rc && !(t_avg > 0.0 && t_avg <= t_long && hold_i > 0.0 && hold_e > 0.1 && gap > hold_e && nh >= 1.0 &&
                nh <= 32.0))
     rc = vc_error_set(err, VC_ERANGE, vc_vrun_test(run)->path, vc_vrun_test(run)->kind_line, 0,
                       "ps_sweep: needs 0 < average <= duration, pplat_hold > 0, p01_hold > 0.1 s, hold_gap > p01_hold "
@@ -429,13 +454,16 @@ int vc_kind_ps_sweep(vc_vrun *run, vc_error *err)
   /* a member whose cohort sets its clinical PS: every step shifted by its difference from clinical_ps */
   double offset = !rc && isfinite(clinical_cm) && base->vent.p_insp != file_ps ? base->vent.p_insp -
                   clinical_cm * VC_CMH2O : 0.0;
-  vc_table t = {.ncol = 10};
+  vc_table t = {.ncol = 12};
   for (size_t i = 0; !rc && i < nps; i++) {
-    *s = *base;
-    s->n_changes = 0;
-    s->vent.mode = VC_MODE_PS;
-    s->vent.peep = peep_cm * VC_CMH2O;
-    s->vent.p_insp = fmax(0.0, ps_cm[i] * VC_CMH2O + offset);
+    *b = *base;
+    b->n_changes = 0;
+    b->vent.mode = VC_MODE_PS;
+    b->vent.peep = peep_cm * VC_CMH2O;
+    b->vent.p_insp = fmax(0.0, ps_cm[i] * VC_CMH2O + offset);
+    vc_sim_stats st;
+    if ((rc = vc_settle(b, s, &st, err))) break;
+    double t_run = settled_run(&st, t_avg, t_long);
     /* the comparator's manoeuvres after the window: Pplat by end-inspiratory, P0.1 by end-expiratory occlusion */
     size_t k = (size_t)nh;
     for (size_t h = 0; h < k; h++) add_hold(s, t_run + gap * (double)h, VC_CHANGE_HOLD_INSP, hold_i);
@@ -479,11 +507,12 @@ int vc_kind_ps_sweep(vc_vrun *run, vc_error *err)
     vc_table_int(&t, 7, (long long)n_p01);
     vc_table_num(&t, 8, w.pplat_model * CMH2O_PER_MMHG, VC_TABLE_FIXED, 2);
     vc_table_num(&t, 9, p01_pmus * CMH2O_PER_MMHG, VC_TABLE_FIXED, 2);
+    vc_table_int(&t, 10, st.settle_converged);
+    vc_table_num(&t, 11, t_run, VC_TABLE_SIG, 6);
     rc = vc_table_status(&t, err);
   }
   if (!rc) rc = write_named(run, "detail", &t, names, units, err);
   vc_table_free(&t);
-  free(s);
   free(base);
   return rc;
 }

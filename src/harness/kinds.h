@@ -63,6 +63,9 @@ int vc_vrun_add(vc_vrun *run, const char *name, double x, double group, double m
 /* Marks QoI name as not measured by this kind yet (reason shown): its
  * verdicts are NOT RUN, never a pass or a fail. */
 void vc_vrun_not_run(vc_vrun *run, const char *name, const char *reason);
+/* Marks QoI name's points as the members' median (default: their mean), so
+ * that its Monte Carlo interval and its label are the median's. */
+void vc_vrun_median(vc_vrun *run, const char *name);
 /* Sets the number of events behind QoI name (a proportion or index). */
 void vc_vrun_events(vc_vrun *run, const char *name, long events);
 /* Widens the exercised range of quantity name (value in internal units;

@@ -147,6 +147,12 @@ int vc_vrun_add(vc_vrun *run, const char *name, double x, double group, double m
   return 0;
 }
 
+void vc_vrun_median(vc_vrun *run, const char *name)
+{
+  int i = find_qoi(run, name);
+  for (size_t j = 0; i >= 0 && j < run->q[i].n; j++) run->q[i].pt[j].median = 1;
+}
+
 void vc_vrun_events(vc_vrun *run, const char *name, long events)
 {
   int i = find_qoi(run, name);

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <gsl/gsl_cdf.h>
@@ -47,6 +48,23 @@ void vc_metrics_compute(const vc_vseries *s, vc_metrics *m)
   m->share_inside = n_iv ? (double)n_in / n_iv : NAN;
 }
 
+static int ascending(const void *a, const void *b)
+{
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+/* The order-statistic 95 % interval of the median of the m values x (sorted here). */
+static void median_mc95(double *x, size_t m, double *lo, double *hi)
+{
+  qsort(x, m, sizeof *x, ascending);
+  size_t l = 0;
+  while (l + 1 <= m / 2 && gsl_cdf_binomial_P((unsigned)l, 0.5, (unsigned)m) <= 0.025) l++;
+  if (!l) return;
+  *lo = x[l - 1];
+  *hi = x[m - l];
+}
+
 void vc_vpoint_mc95(const vc_vpoint *p, double *lo, double *hi)
 {
   double sum = 0.0, ss = 0.0;
@@ -58,6 +76,15 @@ void vc_vpoint_mc95(const vc_vpoint *p, double *lo, double *hi)
       m++;
     }
   if (m < 2) return;
+  if (p->median) {
+    double *x = malloc(m * sizeof *x);
+    if (!x) return;
+    for (size_t i = 0, j = 0; i < p->nmember; i++)
+      if (isfinite(p->member[i])) x[j++] = p->member[i];
+    median_mc95(x, m, lo, hi);
+    free(x);
+    return;
+  }
   double mean = sum / m;
   for (size_t i = 0; i < p->nmember; i++)
     if (isfinite(p->member[i])) ss += (p->member[i] - mean) * (p->member[i] - mean);
@@ -184,7 +211,7 @@ static void set_out(vc_outcome *o, vc_verdict v, double value, const char *fmt, 
   va_end(ap);
 }
 
-/* Appends to o's reason the cohort mean with its 95 % Monte Carlo interval
+/* Appends to o's reason the cohort mean (or median) with its 95 % Monte Carlo interval
  * at the point nearest to leaving the interval iv (or farthest outside). */
 static void worst_mean(vc_iv iv, const vc_qoi *q, const vc_vseries *s, vc_outcome *o)
 {
@@ -204,8 +231,8 @@ static void worst_mean(vc_iv iv, const vc_qoi *q, const vc_vseries *s, vc_outcom
   double ml, mh;
   vc_vpoint_mc95(&s->pt[w], &ml, &mh);
   size_t len = strlen(o->reason);
-  snprintf(o->reason + len, sizeof o->reason - len, "; nearest the edge: cohort mean %.4g%s%s (95 %% MC %.4g to "
-           "%.4g) against [%.4g, %.4g]", s->pt[w].model / q->scale, sp(q->unit), un(q->unit), ml / q->scale,
+  snprintf(o->reason + len, sizeof o->reason - len, "; nearest the edge: cohort %s %.4g%s%s (95 %% MC %.4g to "
+           "%.4g) against [%.4g, %.4g]", s->pt[w].median ? "median" : "mean", s->pt[w].model / q->scale, sp(q->unit), un(q->unit), ml / q->scale,
            mh / q->scale, lo / q->scale, hi / q->scale);
 }
 

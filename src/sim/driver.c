@@ -669,19 +669,24 @@ static int settle(const vc_scenario *s, vc_scenario *out, vc_sim_stats *st, vc_e
   return rc;
 }
 
+int vc_settle(const vc_scenario *s, vc_scenario *out, vc_sim_stats *stats, vc_error *err)
+{
+  pthread_once(&gsl_handler_once, gsl_handler_off_once);
+  vc_sim_stats phase = {0};
+  int rc = vc_scenario_check(s, err);
+  if (!rc && s->settle && s->gas.enabled && !s->n_initial) rc = settle(s, out, &phase, err);
+  else if (!rc) *out = *s;
+  if (stats) *stats = phase;
+  return rc;
+}
+
 int vc_simulate_progress(const vc_scenario *s, const vc_sink *sink, vc_progress_fn progress, void *progress_ctx,
                          vc_sim_stats *stats, vc_error *err)
 {
-  pthread_once(&gsl_handler_once, gsl_handler_off_once);
-  int rc = vc_scenario_check(s, err);
-  if (rc) return rc;
   vc_sim_stats st = {0}, phase = {0};
-  vc_scenario *settled = NULL;
-  if (s->settle && s->gas.enabled && !s->n_initial) {
-    settled = malloc(sizeof *settled);
-    rc = settled ? settle(s, settled, &phase, err) : vc_error_set(err, VC_ENOMEM, NULL, 0, 0, "out of memory");
-  }
-  if (!rc) rc = simulate_one(settled ? settled : s, sink, progress, progress_ctx, &st, err);
+  vc_scenario *settled = malloc(sizeof *settled);
+  int rc = settled ? vc_settle(s, settled, &phase, err) : vc_error_set(err, VC_ENOMEM, NULL, 0, 0, "out of memory");
+  if (!rc) rc = simulate_one(settled, sink, progress, progress_ctx, &st, err);
   if (rc > 0 || (rc < 0 && err && err->code == VC_OK))
     rc = vc_error_set(err, rc > 0 ? VC_EINVAL : rc, NULL, 0, 0, "the output sink stopped the run at t = %g s (%d)",
                       st.t_end, rc);

@@ -22,6 +22,7 @@
 #include "ventcred/files.h"
 #include "ventcred/ranges.h"
 #include "ventcred/uq.h"
+#include "internal.h"
 
 static int nomem(vc_error *err) { return vc_error_set(err, VC_ENOMEM, NULL, 0, 0, "out of memory"); }
 
@@ -75,19 +76,6 @@ int vc_cohort_apply(const vc_cohort *c, size_t i, vc_scenario *s, vc_error *err)
 }
 
 /* ---- files ---------------------------------------------------------------------- */
-
-/* A double-quoted YAML scalar. */
-static void put_str(FILE *fp, const char *s)
-{
-  fputc('"', fp);
-  for (; *s; s++) {
-    unsigned char ch = (unsigned char)*s;
-    if (ch == '"' || ch == '\\') fprintf(fp, "\\%c", ch);
-    else if (ch < 0x20) fprintf(fp, "\\x%02x", ch);
-    else fputc(ch, fp);
-  }
-  fputc('"', fp);
-}
 
 /* The shortest %g (15 to 17 digits) that reads back as v. */
 static void put_num(FILE *fp, double v)
@@ -156,9 +144,9 @@ static void write_fields(const writer *w, const char *prefix, int indent)
     fprintf(w->fp, "%*s%s: {value: ", indent, "", fl.key + len + 1);
     put_num(w->fp, v / scale);
     fputs(", unit: ", w->fp);
-    put_str(w->fp, unit);
+    vc_uq_put_quoted(w->fp, unit);
     fputs(", source: ", w->fp);
-    put_str(w->fp, source);
+    vc_uq_put_quoted(w->fp, source);
     fputs("}\n", w->fp);
   }
 }
@@ -189,9 +177,9 @@ static int write_member(const vc_cohort *c, size_t i, const char *dir, vc_error 
   fprintf(f.fp, "# Written by ventcred cohort from %s: member %zu (seed %llu).\n", st->file, i,
           (unsigned long long)st->seed);
   fputs("ventcred: patient\nname: ", f.fp);
-  put_str(f.fp, title);
+  vc_uq_put_quoted(f.fp, title);
   fputs("\ndescription: ", f.fp);
-  put_str(f.fp, st->population.description[0] ? st->population.description : st->name);
+  vc_uq_put_quoted(f.fp, st->population.description[0] ? st->population.description : st->name);
   fputs("\nmechanics:\n", f.fp);
   write_fields(&w, "mechanics", 2);
   if (s->lung.r2 > 0.0) {
@@ -213,20 +201,6 @@ static int write_member(const vc_cohort *c, size_t i, const char *dir, vc_error 
   return finish(&f, err);
 }
 
-static void put_csv(FILE *fp, const char *s)
-{
-  if (!strpbrk(s, ",\"\n")) {
-    fputs(s, fp);
-    return;
-  }
-  fputc('"', fp);
-  for (; *s; s++) {
-    if (*s == '"') fputc('"', fp);
-    fputc(*s, fp);
-  }
-  fputc('"', fp);
-}
-
 static int write_members_csv(const vc_cohort *c, const char *dir, vc_error *err)
 {
   const vc_uq_study *st = &c->spec;
@@ -238,7 +212,7 @@ static int write_members_csv(const vc_cohort *c, const char *dir, vc_error *err)
   for (size_t j = 0; j < st->nparams; j++) {
     snprintf(cell, sizeof cell, "%s [%s]", st->param[j].name, st->param[j].unit);
     fputc(',', f.fp);
-    put_csv(f.fp, cell);
+    vc_uq_put_cell(f.fp, cell);
   }
   fputs(",reason\n", f.fp);
   for (size_t i = 0; i < st->samples; i++) {
@@ -250,7 +224,7 @@ static int write_members_csv(const vc_cohort *c, const char *dir, vc_error *err)
       put_num(f.fp, c->x[i * st->nparams + j] / st->param[j].to_internal);
     }
     fputc(',', f.fp);
-    put_csv(f.fp, c->member[i].reason);
+    vc_uq_put_cell(f.fp, c->member[i].reason);
     fputc('\n', f.fp);
   }
   return finish(&f, err);
@@ -267,28 +241,28 @@ static int write_manifest(const vc_cohort *c, const char *dir, vc_error *err)
   if (rc) return rc;
   FILE *fp = f.fp;
   fputs("# Written by ventcred cohort: the cohort, the population it stands for, its screen.\nid: ", fp);
-  put_str(fp, st->name);
+  vc_uq_put_quoted(fp, st->name);
   fputs("\nspec: ", fp);
-  put_str(fp, st->file);
+  vc_uq_put_quoted(fp, st->file);
   fprintf(fp, "\nspec_sha256: %s\nseed: %llu\nmembers: %zu\n", st->digest, (unsigned long long)st->seed,
           st->samples);
   fputs("population:\n  description: ", fp);
-  put_str(fp, p->description);
+  vc_uq_put_quoted(fp, p->description);
   fputs("\n  source: ", fp);
-  put_str(fp, p->source);
+  vc_uq_put_quoted(fp, p->source);
   fputs("\n  characteristics:", fp);
   if (!p->ntraits) fputs(" []", fp);
   for (size_t k = 0; k < p->ntraits; k++) {
     fputs("\n    - {name: ", fp);
-    put_str(fp, p->trait[k].name);
+    vc_uq_put_quoted(fp, p->trait[k].name);
     fputs(", min: ", fp);
     put_num(fp, p->trait[k].min);
     fputs(", max: ", fp);
     put_num(fp, p->trait[k].max);
     fputs(", unit: ", fp);
-    put_str(fp, p->trait[k].unit);
+    vc_uq_put_quoted(fp, p->trait[k].unit);
     fputs(", source: ", fp);
-    put_str(fp, p->trait[k].source);
+    vc_uq_put_quoted(fp, p->trait[k].source);
     fputc('}', fp);
   }
   fputs("\nparameters:", fp);
@@ -296,7 +270,7 @@ static int write_manifest(const vc_cohort *c, const char *dir, vc_error *err)
     const vc_uq_param *a = &st->param[j];
     static const char *const kinds[] = {"normal", "lognormal", "uniform"};
     fputs("\n  - {name: ", fp);
-    put_str(fp, a->name);
+    vc_uq_put_quoted(fp, a->name);
     fprintf(fp, ", distribution: %s, mean: ", kinds[a->dist.kind]);
     put_num(fp, a->dist.mean / a->to_internal);
     fputs(", sd: ", fp);
@@ -306,9 +280,9 @@ static int write_manifest(const vc_cohort *c, const char *dir, vc_error *err)
     fputs(", upper: ", fp);
     put_num(fp, a->dist.upper / a->to_internal);
     fputs(", unit: ", fp);
-    put_str(fp, a->unit);
+    vc_uq_put_quoted(fp, a->unit);
     fputs(", source: ", fp);
-    put_str(fp, a->source);
+    vc_uq_put_quoted(fp, a->source);
     fputc('}', fp);
   }
   fputs("\nscreen:", fp);
@@ -320,9 +294,9 @@ static int write_manifest(const vc_cohort *c, const char *dir, vc_error *err)
     fputs(", max: ", fp);
     put_num(fp, r->max / r->to_internal);
     fputs(", unit: ", fp);
-    put_str(fp, r->unit);
+    vc_uq_put_quoted(fp, r->unit);
     fputs(", source: ", fp);
-    put_str(fp, r->source);
+    vc_uq_put_quoted(fp, r->source);
     fputc('}', fp);
   }
   fprintf(fp, "\nincluded: %zu\nexcluded: %zu\nexcluded_members:", st->samples - c->excluded, c->excluded);
@@ -331,7 +305,7 @@ static int write_manifest(const vc_cohort *c, const char *dir, vc_error *err)
     if (c->member[i].status == VC_UQ_OK) continue;
     member_file(c, i, name);
     fprintf(fp, "\n  - {member: %zu, file: %s, status: %s, reason: ", i, name, status_word[c->member[i].status]);
-    put_str(fp, c->member[i].reason);
+    vc_uq_put_quoted(fp, c->member[i].reason);
     fputc('}', fp);
   }
   fputc('\n', fp);

@@ -3,6 +3,7 @@
 #define VC_UQ_INTERNAL_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include "ventcred/status.h"
 
@@ -20,5 +21,12 @@ int vc_uq_by_value(const void *a, const void *b);
  * 2·sin(π·ρ/6) of the target Spearman rho[d*d]; rows stay independent.
  * VC_EDATA when that matrix is not positive definite. */
 int vc_uq_copula(double *u, size_t n, size_t d, const double *rho, vc_error *err);
+
+/* s as a CSV cell: quoted (quotes doubled) when it holds a comma, quote or newline. */
+void vc_uq_put_cell(FILE *fp, const char *s);
+
+/* s double-quoted, with '"', '\\' and control characters escaped (\\uXXXX):
+ * a JSON string and a YAML double-quoted scalar alike. */
+void vc_uq_put_quoted(FILE *fp, const char *s);
 
 #endif

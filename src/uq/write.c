@@ -18,6 +18,7 @@
 #include "ventcred/atomic.h"
 #include "ventcred/table.h"
 #include "ventcred/uq.h"
+#include "internal.h"
 
 #define NBINS 20
 
@@ -47,8 +48,7 @@ static void put_est(FILE *fp, const vc_uq_estimate *e)
   put(fp, e->hi);
 }
 
-/* A CSV cell: quoted when it holds a comma, quote or newline. */
-static void put_text(FILE *fp, const char *s)
+void vc_uq_put_cell(FILE *fp, const char *s)
 {
   if (!strpbrk(s, ",\"\n")) {
     fputs(s, fp);
@@ -68,19 +68,19 @@ static void put_header(FILE *fp, const char *name, const char *unit)
   char cell[2 * VC_UQ_NAME + 4];
   snprintf(cell, sizeof cell, "%s [%s]", name, unit);
   fputc(',', fp);
-  put_text(fp, cell);
+  vc_uq_put_cell(fp, cell);
 }
 
 /* "output,parameter," as CSV cells. */
 static void put_pair(FILE *fp, const char *output, const char *param)
 {
-  put_text(fp, output);
+  vc_uq_put_cell(fp, output);
   fputc(',', fp);
-  put_text(fp, param);
+  vc_uq_put_cell(fp, param);
   fputc(',', fp);
 }
 
-static void put_json_text(FILE *fp, const char *s)
+void vc_uq_put_quoted(FILE *fp, const char *s)
 {
   fputc('"', fp);
   for (; *s; s++) {
@@ -190,7 +190,7 @@ static int write_outputs(const ens *e, const char *dir, vc_error *err)
     fputc('\n', f.fp);
     if (r->status != VC_UQ_OK) {
       fprintf(g.fp, "%zu,%s,", i, status_word[r->status]);
-      put_text(g.fp, r->reason);
+      vc_uq_put_cell(g.fp, r->reason);
       fputc('\n', g.fp);
     }
   }
@@ -360,7 +360,7 @@ static int write_convergence(ens *e, corr *sp, const char *dir, vc_error *err)
         const corr *c = &sp[k * st->nparams + j];
         fprintf(f.fp, "%zu,%zu,", n, e->nok);
         put_pair(f.fp, st->output[k].name, "spearman");
-        put_text(f.fp, st->param[j].name);
+        vc_uq_put_cell(f.fp, st->param[j].name);
         fputc(',', f.fp);
         put(f.fp, c->rho);
         fputc(',', f.fp);
@@ -404,7 +404,7 @@ static int write_json(const ens *e, const vc_uq_summary *s, const corr *sp, cons
   if (rc) return rc;
   FILE *fp = f.fp;
   fputs("{\n  \"study\": ", fp);
-  put_json_text(fp, st->name);
+  vc_uq_put_quoted(fp, st->name);
   fprintf(fp, ",\n  \"study_sha256\": \"%s\",\n  \"design\": \"%s\",\n  \"samples\": %zu,\n  \"seed\": %llu,\n",
           st->digest, st->design == VC_DESIGN_LHS ? "lhs" : "mc", st->samples, (unsigned long long)st->seed);
   fprintf(fp, "  \"window_s\": [");
@@ -418,9 +418,9 @@ static int write_json(const ens *e, const vc_uq_summary *s, const corr *sp, cons
   for (size_t j = 0; j < st->nparams; j++) {
     const vc_uq_param *p = &st->param[j];
     fputs("    {\"name\": ", fp);
-    put_json_text(fp, p->name);
+    vc_uq_put_quoted(fp, p->name);
     fprintf(fp, ", \"distribution\": \"%s\", \"unit\": ", dist_name[p->dist.kind]);
-    put_json_text(fp, p->unit);
+    vc_uq_put_quoted(fp, p->unit);
     fputs(", \"mean\": ", fp);
     put_json(fp, p->dist.mean / p->to_internal);
     fputs(", \"sd\": ", fp);
@@ -430,15 +430,15 @@ static int write_json(const ens *e, const vc_uq_summary *s, const corr *sp, cons
     fputs(", \"upper\": ", fp);
     put_json(fp, p->dist.upper / p->to_internal);
     fputs(", \"source\": ", fp);
-    put_json_text(fp, p->source);
+    vc_uq_put_quoted(fp, p->source);
     fprintf(fp, "}%s\n", j + 1 < st->nparams ? "," : "");
   }
   fputs("  ],\n  \"unused\": [\n", fp);
   for (size_t j = 0; j < st->nunused; j++) {
     fputs("    {\"name\": ", fp);
-    put_json_text(fp, st->unused[j].name);
+    vc_uq_put_quoted(fp, st->unused[j].name);
     fputs(", \"reason\": ", fp);
-    put_json_text(fp, st->unused[j].reason);
+    vc_uq_put_quoted(fp, st->unused[j].reason);
     fprintf(fp, "}%s\n", j + 1 < st->nunused ? "," : "");
   }
   fputs("  ],\n  \"screen\": [\n", fp);
@@ -450,17 +450,17 @@ static int write_json(const ens *e, const vc_uq_summary *s, const corr *sp, cons
     fputs(", \"max\": ", fp);
     put_json(fp, r->max / r->to_internal);
     fputs(", \"unit\": ", fp);
-    put_json_text(fp, r->unit);
+    vc_uq_put_quoted(fp, r->unit);
     fputs(", \"source\": ", fp);
-    put_json_text(fp, r->source);
+    vc_uq_put_quoted(fp, r->source);
     fprintf(fp, "}%s\n", j + 1 < st->nscreen ? "," : "");
   }
   fputs("  ],\n  \"outputs\": [\n", fp);
   for (size_t k = 0; k < st->noutputs; k++) {
     fputs("    {\"name\": ", fp);
-    put_json_text(fp, st->output[k].name);
+    vc_uq_put_quoted(fp, st->output[k].name);
     fputs(", \"unit\": ", fp);
-    put_json_text(fp, st->output[k].unit);
+    vc_uq_put_quoted(fp, st->output[k].unit);
     fprintf(fp, ", \"n\": %zu, ", s[k].n);
     json_est(fp, "mean", &s[k].mean, 1);
     json_est(fp, "sd", &s[k].sd, 1);
@@ -471,7 +471,7 @@ static int write_json(const ens *e, const vc_uq_summary *s, const corr *sp, cons
     for (size_t j = 0; j < st->nparams; j++) {
       const corr *c = &sp[k * st->nparams + j], *r = &pr[k * st->nparams + j];
       fputs("\n      {\"parameter\": ", fp);
-      put_json_text(fp, st->param[j].name);
+      vc_uq_put_quoted(fp, st->param[j].name);
       fputs(", \"rho\": ", fp);
       put_json(fp, c->rho);
       fputs(", \"p\": ", fp);
