@@ -126,6 +126,33 @@ static void validate_cached(void **state)
   vc_test_rmdir(root);
 }
 
+/* A test that runs again first removes what its last run wrote (a table its
+ * kind no longer writes would otherwise stay beside the new results and
+ * reach the report), and only inside the output directory. */
+static void stale_outputs_removed(void **state)
+{
+  (void)state;
+  char root[256];
+  copy_tree(root, sizeof root);
+  run_result r;
+  validate(root, &r);
+  append(root, "reports/results/V-4-old-table.csv", "x\n1\n");
+  append(root, "reports/results/manifest.csv",
+         "V-4,output,reports/results/V-4-old-table.csv,0000000000000000000000000000000000000000000000000000000000000000\n"
+         "V-4,output,validation/V-7.yaml,0000000000000000000000000000000000000000000000000000000000000000\n");
+  validate(root, &r);
+  expect(&r, "V-4: output reports/results/V-4-old-table.csv changed");
+  char path[512];
+  snprintf(path, sizeof path, "%s/reports/results/V-4-old-table.csv", root);
+  assert_false(exists(path));
+  snprintf(path, sizeof path, "%s/validation/V-7.yaml", root);
+  assert_true(exists(path)); /* outside the output directory: never removed */
+  char *manifest = slurp(root, "reports/results/manifest.csv");
+  assert_null(strstr(manifest, "V-4-old-table.csv"));
+  free(manifest);
+  vc_test_rmdir(root);
+}
+
 /* The summaries follow the tests selected: V-7 alone, cached, gets
  * summaries of V-7 only. */
 static void summaries_follow_selection(void **state)
@@ -221,6 +248,7 @@ int main(void)
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(validate_cached),
       cmocka_unit_test(summaries_follow_selection),
+      cmocka_unit_test(stale_outputs_removed),
       cmocka_unit_test(verify_cached_and_report_check),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

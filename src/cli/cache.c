@@ -143,6 +143,19 @@ int vc_manifest_has(const vc_manifest *old, const char *set)
   return 0;
 }
 
+size_t vc_manifest_remove_outputs(const vc_manifest *old, const char *set, const char *root, const char *out)
+{
+  char dir[PATH_MAX], path[PATH_MAX + 8], real[PATH_MAX];
+  if (!realpath(out, dir)) return 0;
+  size_t n = strlen(dir), removed = 0;
+  for (size_t i = 0; i < old->n; i++) {
+    if (strcmp(old->row[i].set, set) || strcmp(old->row[i].role, "output")) continue;
+    vc_root_path(root, old->row[i].file, path, sizeof path);
+    if (realpath(path, real) && !strncmp(real, dir, n) && real[n] == '/' && !remove(real)) removed++;
+  }
+  return removed;
+}
+
 int vc_manifest_copy(vc_manifest *m, const vc_manifest *old, const char *set, vc_error *err)
 {
   int rc = 0;

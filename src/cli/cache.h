@@ -50,6 +50,10 @@ int vc_manifest_add(vc_manifest *m, const char *set, const char *role, const cha
 int vc_manifest_copy(vc_manifest *m, const vc_manifest *old, const char *set, vc_error *err);
 /* 1 when old has rows for set. */
 int vc_manifest_has(const vc_manifest *old, const char *set);
+/* Removes the files old records as outputs of set that lie inside the
+ * directory out (files a run of set no longer writes must not stay beside
+ * its new ones); returns how many it removed. */
+size_t vc_manifest_remove_outputs(const vc_manifest *old, const char *set, const char *root, const char *out);
 /* Adds the rows of set "code" (the build, then the counted trees under root
  * sorted by path; src/report/ only when report) to m and their digest to
  * digest. */

@@ -315,6 +315,8 @@ int vc_cmd_validate(int argc, char **argv)
       }
       strcat(strcat(sum_options, i ? " " : "tests "), run[i]->id);
     }
+    /* what a test's last run wrote and this one may not (a table the kind no longer writes) goes first */
+    for (size_t k = 0; !rc && k < nstale; k++) vc_manifest_remove_outputs(&old, stale[k]->id, root, out);
     if (!rc && nstale) {
       vc_runlog_start(&log, root);
       logging = 1;
