@@ -7,6 +7,7 @@
 #                       committed reports/ are current and the HTML opens in headless
 #                       Chromium (tests/check-*.sh), fuzzes briefly
 #   make fuzz           each tests/fuzz/fuzz_*.c for FUZZ_SECONDS (60) on a copy of its corpus
+#   make fuzz-replay    each fuzz target on its seed corpus once, recorded for the report
 #   make bench          builds and runs each tests/bench/*.c, then times `make report` from
 #                       scratch and cached (tests/bench/report.sh)
 #   make mpi            optional: build/mpi/ventcred, `ventcred uq` on MPI ranks (OpenMPI's mpicc)
@@ -273,6 +274,30 @@ coverage:
 	cat $$tmp.all >> $$tmp; rm -f $$tmp.all; mv -f $$tmp $(COV_CSV); \
 	echo "== coverage: $(COV_CSV) ($$(tail -1 $(COV_CSV) | cut -d, -f4) % of lines, code $$h)"
 
+# ---------------------------------------------------------------- fuzz corpus replay
+# make fuzz-replay: each fuzz target runs every file of its seed corpus once (libFuzzer
+# -runs=0: the corpus, no mutation, so the record is deterministic) under ASan+UBSan;
+# reports/verification/fuzz-replay.csv gets a row per target (its corpus, the files
+# replayed, the outcome) with COV_HASH, like coverage.csv, and nothing runs while that
+# hash is current. A crash, leak or sanitizer report stops it (exit 1) and writes nothing.
+FUZZ_CSV := reports/verification/fuzz-replay.csv
+.PHONY: fuzz-replay
+fuzz-replay:
+	@h=$(COV_HASH); \
+	if [ -f $(FUZZ_CSV) ] && [ "$$(sed -n '2p' $(FUZZ_CSV) | awk -F, '{print $$NF}')" = "$$h" ]; then \
+	  echo "== fuzz-replay: $(FUZZ_CSV) belongs to the current code ($$h), nothing to run"; exit 0; fi; \
+	$(MAKE) -j$(JOBS) $(FUZZ_BINS) || exit 1; \
+	mkdir -p $(dir $(FUZZ_CSV)) build/fuzz/replay; tmp=$(FUZZ_CSV).tmp.$$$$; \
+	echo "target,corpus,files [1],outcome,code_sha256" > $$tmp; \
+	for b in $(FUZZ_BINS); do \
+	  n=$$(basename $$b); c=tests/fuzz/corpus/$${n#fuzz_}; [ -d $$c ] || c=tests/fuzz/corpus/$$n; \
+	  k=$$(find $$c -type f | wc -l); \
+	  if ! $(SAN_ENV) $$b -runs=0 $$c > build/fuzz/replay/$$n.log 2>&1; then \
+	    cat build/fuzz/replay/$$n.log; rm -f $$tmp; echo "FAIL [fuzz-replay]: $$b on $$c"; exit 1; fi; \
+	  echo "$$n,$$c,$$k,no crash or sanitizer report,$$h" >> $$tmp; \
+	done; \
+	mv -f $$tmp $(FUZZ_CSV); echo "== fuzz-replay: $(FUZZ_CSV) ($$(($$(wc -l < $(FUZZ_CSV)) - 1)) targets, code $$h)"
+
 # ---------------------------------------------------------------- main targets
 .PHONY: all lib tests asan-tests bench-build fuzz-build clang-check man-check test-build mpi \
         test check fuzz bench report install uninstall clean FORCE
@@ -339,6 +364,7 @@ report:
 	@# (exit 1); bad input (exit 2) stops the build.
 	$(BIN) comparators check comparators
 	$(BIN) validate --cached --jobs $(JOBS); rc=$$?; [ $$rc -le 1 ]
+	@$(MAKE) --no-print-directory fuzz-replay
 	$(BIN) report --out-dir reports
 
 install: all

@@ -482,6 +482,22 @@ sources:
       12 checks the resting pattern against the same ranges (a calibrated quantity). The
       neural Ti and Ti/Ttot are reported against it in credibility/model/respiratory-centre.md.
 
+  - id: tobin1986
+    citation: >-
+      Tobin MJ et al. The pattern of breathing during successful and unsuccessful trials of
+      weaning from mechanical ventilation. Am Rev Respir Dis. 1986;134(6):1111-1118.
+      doi:10.1164/arrd.1986.134.5.1111 (PubMed 3789513; the abstract was read through the
+      search corpus, the paper was not; the co-authors were not checked).
+    kind: literature
+    use: calibration
+    used_by:
+      - include/ventcred/params.h
+    notes: >-
+      Set RC3's soft rate bound VC_CENTRE_RR_MAX: the failure group's f after
+      discontinuation, 32.3 +- 2.3 breaths/min (SEM presumed, n = 7; SD 6.1), mean + 2 SD
+      44.5, rounded to 45 /min; VT 194 +- 23 mL. credibility/model/respiratory-centre.md,
+      "The rate bound".
+
   - id: skatrud_dempsey1983
     citation: >-
       Skatrud JB, Dempsey JA. Interaction of sleep state and chemical stimuli in sustaining

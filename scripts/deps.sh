@@ -28,8 +28,10 @@ PKGS_BUILD="gcc libc6-dev make libsundials-dev libgsl-dev libyaml-dev
 # Debian 12 image with GTK already present, 17 packages, 115 MB to download and
 # 374 MB installed (apt-get, December 2026; without GTK more).
 PKGS_TEST="libcmocka-dev valgrind clang-14 libclang-rt-14-dev libopenmpi-dev openmpi-bin chromium"
-# report: what "make report" needs beyond build (the figures' PLplot is in build).
-PKGS_REPORT=""
+# report: what "make report" needs beyond build (the figures' PLplot is in build):
+# clang's libFuzzer for the fuzz corpus replay (make fuzz-replay) when the code has
+# changed since its committed record.
+PKGS_REPORT="clang-14 libclang-rt-14-dev"
 
 mode=${1:-build}
 case $mode in

@@ -15,13 +15,8 @@ check() { # root
   "$bin" report --check --root "$1" --out-dir "$1/reports" --verification "$1/reports/verification" \
     --validation "$1/reports/results"
 }
-# Transitional (issue 13): the results committed in this revision were computed by the current
-# code, but the run's manifest step failed after them (fixed since), so the manifests are older
-# than the results. Until the next full `make report` rewrites them, a stale report is named and
-# the check stops here without failing; STALE_OK=0 makes it fail as it is meant to.
 if ! check .; then
   echo "FAIL: reports/ no longer matches the code and inputs it records: run make report (and commit reports/)"
-  [ "${STALE_OK:-1}" = 1 ] && { echo "(reported, not failed: the manifests of this revision predate its results; see issue 13)"; exit 0; }
   exit 1
 fi
 tmp=$(mktemp -d) || exit 2

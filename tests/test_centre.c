@@ -452,8 +452,8 @@ static void schedule(vc_scenario *s, double at, vc_setting k, double value)
  * inside the normal ranges PaCO2 35–45, pH 7.35–7.45,
  * RR 8–25 /min (neural and ventilator), VT 0.3–1.0 L, one trigger per neural
  * inspiration; nothing at a bound: Pmus below 80 % of the available P_max,
- * |D_rel| < 3 (the logistic of RC8 not saturated), RR below half the soft
- * bound of RC3 (60 /min); settled: the PaCO2 of minutes 7–8 within 1 mmHg
+ * |D_rel| < 3 (the logistic of RC8 not saturated), RR below 30 /min (two
+ * thirds of RC3's soft bound, 45 /min); settled: the PaCO2 of minutes 7–8 within 1 mmHg
  * of minutes 5–6. Also: the onsets found from the samples are those of the
  * effort_onset events (the roots of N_I the driver locates). */
 static stats setpoint;

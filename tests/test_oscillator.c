@@ -111,13 +111,13 @@ static rhythm run(double d_rel, double v, double t_settle, double t_end)
 }
 
 /* The oscillator's target rate K_RR·RR_sc = RR − RR_off at d_rel (1/min), RR
- * from RC3 with its soft bound at 60 /min. */
-static double rc3_rate(double d_rel)
+ * from RC3 with the soft bound of form. */
+static double rc3_rate(int form, double d_rel)
 {
   vc_centre_params c;
   vc_centre_defaults(&c);
-  double rr = 60.0 * (c.rr_base + exp(c.k_rr_sens * d_rel) * c.rr_amp), q = rr / 60.0;
-  return rr / sqrt(sqrt(1.0 + q * q * q * q)) - 60.0 * c.rr_off;
+  c.form = form;
+  return 60.0 * (vc_centre_rr_bound(&c, c.rr_base + exp(c.k_rr_sens * d_rel) * c.rr_amp) - c.rr_off);
 }
 
 /* At the resting drive (S[D_rel] = 0.31, D_rel = -0.80) the oscillator runs,
@@ -129,7 +129,7 @@ static void oscillates_at_rest(void **state)
   (void)state;
   double d_rel = log(0.31 / 0.69);
   rhythm r = run(d_rel, 0.0, 30.0, 90.0);
-  double rr = 60.0 / r.period, want = rc3_rate(d_rel);
+  double rr = 60.0 / r.period, want = rc3_rate(VC_CENTRE_LANDED, d_rel);
   print_message("rest: %d onsets, period %.2f s (RR %.2f /min, RC3 %.2f /min), Ti %.2f s (Ti/Ttot %.2f), peak N_I "
                 "%.2f\n",
                 r.onsets, r.period, rr, want, r.ti, r.ti / r.period, r.peak);
@@ -197,14 +197,15 @@ static void rate_follows_rc3(void **state)
   const double u[] = {0.31, 0.6, 0.8}, vol[] = {0.0, 0.9};
   for (int i = 0; i < 3; i++)
     for (int j = 0; j < 2; j++) {
-      double d_rel = log(u[i] / (1.0 - u[i])), want = rc3_rate(d_rel);
+      double d_rel = log(u[i] / (1.0 - u[i])), want = rc3_rate(VC_CENTRE_CLOCK, d_rel),
+             want_landed = rc3_rate(VC_CENTRE_LANDED, d_rel);
       rhythm c = run_form(VC_CENTRE_CLOCK, d_rel, vol[j], 30.0, 120.0);
       rhythm l = run_form(VC_CENTRE_LANDED, d_rel, vol[j], 30.0, 120.0);
       print_message("S[D_rel] %.2f, lung +%.1f L: RC3 %.2f /min, clock %.2f /min (Ti %.2f s), landed %.2f /min (Ti %.2f "
                     "s)\n",
                     u[i], vol[j], want, 60.0 / c.period, c.ti, 60.0 / l.period, l.ti);
       VC_ASSERT_REL(60.0 / c.period, want, 0.01);
-      if (vol[j] > 0.0) assert_true(60.0 / l.period > 1.05 * want);
+      if (vol[j] > 0.0) assert_true(60.0 / l.period > 1.05 * want_landed);
     }
 }
 

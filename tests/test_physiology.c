@@ -20,7 +20,15 @@
  *     its own phase (the same steps and outputs), and at the V-3 step of 6 %
  *     inspired CO2 through the mouthpiece, after a converged phase, VE over
  *     the first 5 min is within 5 % (the bound of 2) of VE over minutes
- *     25-30, so a 5-min window after the phase reads the steady state.
+ *     25-30, so a 5-min window after the phase reads the steady state;
+ *   7 no lock-in at the rate bound: member 4 of the V-5 cohort
+ *     (validation/cohorts/ps-recovering.yaml, its set points high) on PS 10
+ *     over PEEP 5 breathes at 19-20 /min; PS lowered to 6 for 10 min raises
+ *     its rate (the rapid shallow breathing of a weaning trial, Tobin 1986:
+ *     32 +- 6 SD /min); PS 10 again brings it back to within 5 /min of the
+ *     rate before. With RC3's soft bound at 60 /min (the earlier choice) it
+ *     ran to 55-59 /min at PS 6 and stayed there at PS 10 (a second steady
+ *     state: VT 0.2 L at 60 /min ventilates no better, so the drive stays).
  * Tolerances: the settle phase stops when the trends of the 30-s window means
  * (10 min of tissue-store time each) over 6 windows are at most 0.05 mmHg
  * PACO2, 0.25 mmHg PAO2 and 1 % VE per window (params.h, VC_SETTLE_*), so a
@@ -43,6 +51,8 @@
 #include "vc_test.h"
 #include "ventcred/config.h"
 #include "ventcred/sim.h"
+#include "ventcred/units.h"
+#include "ventcred/uq.h"
 
 #define CPAP "validation/ventilators/cpap5.yaml"
 #define VC500 "validation/ventilators/vc500-peep5.yaml"
@@ -284,6 +294,59 @@ static void test_settle_then_measure(void **state)
   free(s);
 }
 
+/* ------------------------------------------------------------------ 7 */
+
+typedef struct triggers {
+  double t0, t1; /* s, counted window */
+  long n;
+} triggers;
+
+static int count_triggers(void *ctx, const vc_event *e)
+{
+  triggers *w = ctx;
+  if (e->kind == VC_EV_TRIGGER_PATIENT && e->t >= w->t0 && e->t < w->t1) w->n++;
+  return 0;
+}
+
+/* Patient triggers per minute of member 4 in [t0, t1) of the PS 10 -> 6 -> 10 run. */
+static double member_rate(const vc_scenario *s, double t0, double t1)
+{
+  triggers w = {t0, t1, 0};
+  vc_sink sink = {NULL, count_triggers, &w};
+  vc_error err = {0};
+  if (vc_simulate(s, &sink, NULL, &err)) fail_msg("member 4: %s", err.message);
+  return 60.0 * (double)w.n / (t1 - t0);
+}
+
+static void test_no_lock_in_at_the_rate_bound(void **state)
+{
+  (void)state;
+  if (!vc_test_full()) skip(); /* a cohort or settle study: plain and ASan runs only */
+  vc_cohort *c = NULL;
+  vc_error err = {0};
+  if (vc_cohort_create("validation/cohorts/ps-recovering.yaml", 5, NULL, 1, &c, &err))
+    fail_msg("cohort: %s", err.message);
+  vc_scenario *s = malloc(sizeof *s);
+  assert_non_null(s);
+  if (vc_scenario_load("validation/cohorts/ps-recovering-scenario.yaml", s, &err)) fail_msg("%s", err.message);
+  if (vc_cohort_apply(c, 4, s, &err)) fail_msg("member 4: %s", err.message);
+  vc_cohort_destroy(&c);
+  s->vent.p_insp = 10.0 * VC_CMH2O;
+  s->n_changes = 0;
+  s->changes[s->n_changes++] = (vc_change){.at = 300.0, .kind = VC_CHANGE_SETTING, .setting = VC_SET_P_INSP,
+                                           .value = 6.0 * VC_CMH2O};
+  s->changes[s->n_changes++] = (vc_change){.at = 1500.0, .kind = VC_CHANGE_SETTING, .setting = VC_SET_P_INSP,
+                                           .value = 10.0 * VC_CMH2O};
+  s->duration = 2400.0;
+  double before = member_rate(s, 180.0, 300.0), low = member_rate(s, 1380.0, 1500.0),
+         after = member_rate(s, 2280.0, 2400.0);
+  print_message("[member 4] RR at PS 10 %.1f, at PS 6 %.1f, at PS 10 again %.1f /min\n", before, low, after);
+  free(s);
+  assert_true(before >= 15.0 && before <= 25.0);
+  assert_true(low > before);
+  assert_true(LESS(fabs(after - before), 5.0));
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
@@ -293,6 +356,7 @@ int main(void)
       cmocka_unit_test(test_healthy_at_rest),
       cmocka_unit_test(test_copd_stable),
       cmocka_unit_test(test_settle_then_measure),
+      cmocka_unit_test(test_no_lock_in_at_the_rate_bound),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -307,6 +307,49 @@ static void coverage(void **state)
   vc_test_rmdir(dir);
 }
 
+/* Fuzz corpus replay: the record of `make fuzz-replay` under the same digest
+ * as the coverage, current or stale, "not run" without the file, totals
+ * computed from its rows; rows of different code are refused. */
+static void fuzz_replay(void **state)
+{
+  (void)state;
+  char dir[256], ver[300], cmd[1024], hex[65];
+  scratch(dir, sizeof dir);
+  vc_error err;
+  assert_int_equal(vc_report_code_hash(".", hex, &err), 0);
+  snprintf(ver, sizeof ver, "%s/verification", dir);
+  snprintf(cmd, sizeof cmd, "cp -r reports/verification %s && rm -f %s/fuzz-replay.csv", ver, ver);
+  assert_int_equal(system(cmd), 0);
+  render_with(dir, ver);
+  assert_non_null(strstr(md, "### Fuzz corpus replay"));
+  assert_non_null(strstr(md, "Not run: `fuzz-replay.csv` is missing"));
+  char csv[1024];
+  snprintf(csv, sizeof csv,
+           "target,corpus,files [1],outcome,code_sha256\nfuzz_csv,tests/fuzz/corpus/csv,6,no crash,%s\n"
+           "fuzz_yaml,tests/fuzz/corpus/yaml,8,no crash,%s\n",
+           hex, hex);
+  put(ver, "fuzz-replay.csv", csv);
+  render_with(dir, ver);
+  char want[256];
+  snprintf(want, sizeof want, "2 targets, 14 files, on the code with digest `%s`: **current**.", hex);
+  assert_non_null(strstr(md, want));
+  assert_non_null(strstr(md, "| `fuzz_yaml` | `tests/fuzz/corpus/yaml` | 8 | no crash |"));
+  put(ver, "fuzz-replay.csv", "target,corpus,files [1],outcome,code_sha256\nfuzz_csv,c,6,no crash,0123\n");
+  render_with(dir, ver);
+  assert_non_null(strstr(md, "1 targets, 6 files, on the code with digest `0123`: **stale** (the code has changed "
+                             "since; run `make fuzz-replay` again"));
+  put(ver, "fuzz-replay.csv",
+      "target,corpus,files [1],outcome,code_sha256\nfuzz_csv,c,6,no crash,0123\nfuzz_yaml,c,8,no crash,4567\n");
+  char res[400], out[400];
+  snprintf(res, sizeof res, "%s/results", dir);
+  snprintf(out, sizeof out, "%s/out", dir);
+  VC_ASSERT_ERROR(vc_report_write(".", ver, res, out, &err), &err, VC_EDATA, 3, 5, "rows measured on different code");
+  put(ver, "fuzz-replay.csv", "target,files [1],code_sha256\nfuzz_csv,6,0123\n");
+  VC_ASSERT_ERROR(vc_report_write(".", ver, res, out, &err), &err, VC_EDATA, 1, 1,
+                  "expected columns target, corpus, files, outcome, code_sha256 and a row");
+  vc_test_rmdir(dir);
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
@@ -316,6 +359,7 @@ int main(void)
       cmocka_unit_test(uq_section),
       cmocka_unit_test(generated_text),
       cmocka_unit_test(coverage),
+      cmocka_unit_test(fuzz_replay),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -240,9 +240,12 @@ static void copy_edit(const char *src, const char *root, const char *dst, const 
 }
 
 /* The repository file a tree file is copied from: the healthy patient of the tree is the seed's
- * (validation/patients/seed/healthy.yaml), whose values the closed forms and faults here assume. */
+ * (validation/patients/seed/healthy.yaml), whose values the closed forms and faults here assume;
+ * healthy-clock.yaml is the shipped healthy patient (validation/patients/healthy.yaml), the one V-3
+ * runs on. */
 static const char *repo_src(const char *f)
 {
+  if (!strcmp(f, "validation/patients/healthy-clock.yaml")) return "validation/patients/healthy.yaml";
   return strcmp(f, "validation/patients/healthy.yaml") ? f : "validation/patients/seed/healthy.yaml";
 }
 
@@ -257,7 +260,8 @@ static void make_tree(char *root, size_t size)
     snprintf(p, sizeof p, "%s/%s", root, dirs[i]);
     assert_int_equal(mkdir(p, 0777), 0);
   }
-  static const char *const files[] = {"validation/patients/healthy.yaml", "validation/patients/copd.yaml",
+  static const char *const files[] = {"validation/patients/healthy.yaml", "validation/patients/healthy-clock.yaml",
+                                      "validation/patients/copd.yaml",
                                       "validation/patients/seed/healthy.yaml", "validation/patients/seed/copd.yaml",
                                       "validation/ventilators/vc500-peep5.yaml",
                                       "validation/ventilators/ps10-peep5.yaml",
@@ -510,18 +514,20 @@ static void fault_steady_shunt(void **state)
                  "cardiac_output: {value: 3.5,");
 }
 
-/* centre_steps (V-3, steady CO2 response): central chemoreflex gain G_C halved; the band: +-10 % of the
- * nominal VE at FiCO2 0.06 (quick: 300 s). */
+/* centre_steps (V-3, steady CO2 response) on the patient V-3 runs on (the shipped healthy file): central
+ * chemoreflex gain G_C halved (9.84 -> 4.92: VE at 6 % CO2 -32 %); the band: +-10 % of the nominal VE at
+ * FiCO2 0 and 0.06 (quick: 120 s after the settle phase). On the seed's patient, whose VE at 6 % CO2
+ * runs into RC3's rate bound, halving G_C (27.72 -> 13.86) moves it by 8 % only. */
 static void fault_centre_steps(void **state)
 {
   (void)state;
   fault_detected("ventcred: validation_test\nid: V-11\ntitle: t\nmodel: BPM\ncategory: 5\nrequirements: [AWP-P5]\n"
-                 "scenarios: [validation/patients/healthy.yaml, validation/ventilators/mouthpiece.yaml]\n"
+                 "scenarios: [validation/patients/healthy-clock.yaml, validation/ventilators/mouthpiece.yaml]\n"
                  "kind: centre_steps\npopulation: {kind: nominal, matching: m}\n" SELF_RULES
                  "qois:\n  - {name: steady VE, unit: L/min, window: w, statistic: s, manoeuvre: none, "
                  "comparators: [V-11.self]}\n",
-                 "steady VE", "1", (const double[]){0.0, 0.06}, 2, "L/min", 0.10, "validation/patients/healthy.yaml", "g_c: {value: 27.72,",
-                 "g_c: {value: 13.86,");
+                 "steady VE", "1", (const double[]){0.0, 0.06}, 2, "L/min", 0.10,
+                 "validation/patients/healthy-clock.yaml", "g_c: {value: 9.84,", "g_c: {value: 4.92,");
 }
 /* ps_sweep (V-5): sedation raised from the patient's value to 0.9 (rho_sed); the band: +-10 % of the
  * nominal RR at PS 4.8 and 10.8 cmH2O, 180 s each, pattern over the last 90 s, one occlusion of each kind. */
@@ -847,7 +853,7 @@ static void write_tiny_cohort(const char *root, const char *patient, const char 
   snprintf(text, sizeof text,
            "ventcred: scenario\nname: tiny-screen\npatient: ../patients/%s.yaml\nventilator: ../ventilators/%s.yaml\n"
            "%sduration: 60 s\noutput:\n  rate: 50 Hz\nseed: 1\n",
-           patient, ventilator, strcmp(patient, "copd") ? "effort:\n  shape: centre\n" : "");
+           patient, ventilator, strncmp(patient, "copd", 4) ? "effort:\n  shape: centre\n" : "");
   vc_test_write(root, "validation/cohorts/tiny-scenario.yaml", text, path, sizeof path);
   snprintf(text, sizeof text,
            "ventcred: cohort\nname: tiny\ndescription: d\npopulation:\n  description: d\n  source: s\n"
@@ -932,19 +938,21 @@ static void population_fault(const char *definition, const char *const *qoi, con
   }
 }
 
-/* steady VE (V-3) on a cohort: the central chemoreflex gain G_C halved (27.72 -> 13.86), the smallest
- * fault the +-10 % comparator is meant to catch at FiCO2 0.06 (quick: 300 s). */
+/* steady VE (V-3) on a cohort of the patient V-3 runs on: the central chemoreflex gain G_C halved
+ * (9.84 -> 4.92), the smallest fault the +-10 % comparator is meant to catch at FiCO2 0.06 (quick: 120 s
+ * after the settle phase; see fault_centre_steps for the seed's patient). */
 static void population_centre_steps(void **state)
 {
   (void)state;
   if (!vc_test_plain()) skip(); /* a cohort study of minutes: the plain run only */
   char root[512];
   make_tree(root, sizeof root);
-  write_tiny_cohort(root, "healthy", "mouthpiece", NULL);
+  write_tiny_cohort(root, "healthy-clock", "mouthpiece", NULL);
   static const char *const q[] = {"steady VE"}, *const u[] = {"L/min"};
-  const pop_fault f[] = {{"validation/patients/healthy.yaml", "g_c: {value: 27.72,", "g_c: {value: 13.86,", "steady VE"}};
+  const pop_fault f[] = {
+      {"validation/patients/healthy-clock.yaml", "g_c: {value: 9.84,", "g_c: {value: 4.92,", "steady VE"}};
   population_fault("ventcred: validation_test\nid: V-11\ntitle: t\nmodel: BPM\ncategory: 5\nrequirements: [AWP-P5]\n"
-                   "scenarios: [validation/patients/healthy.yaml, validation/ventilators/mouthpiece.yaml]\n"
+                   "scenarios: [validation/patients/healthy-clock.yaml, validation/ventilators/mouthpiece.yaml]\n"
                    "kind: centre_steps\n" COHORT_POP COHORT_RULES
                    "qois:\n  - {name: steady VE, unit: L/min, window: w, statistic: s, manoeuvre: none, "
                    "comparators: [V-11.steady_VE]}\n",

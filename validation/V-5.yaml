@@ -9,13 +9,13 @@ kind: ps_sweep
 parameters:
   ps: "1.8 4.8 7.8 10.8 13.8"     # cmH2O, the table's mean PS of each step
   peep: "7.8"                     # cmH2O, the table's mean PEEP
-  duration: "600"                 # s per level where the settle phase did not converge
-  average: "240"                  # s, breathing-pattern window: the run after a converged settle phase, else its end
+  duration: "600"                 # s per level, each from the state settled at the clinical PS
+  average: "240"                  # s, breathing-pattern window at the end of each level
   pplat_hold: "0.5"               # s, end-inspiratory occlusion (validation/scenarios/healthy-pc-holds.yaml)
   p01_hold: "3"                   # s, end-expiratory occlusion that catches the next effort
   holds: "4"
   hold_gap: "20"                  # s
-  clinical_ps: "7.8"              # cmH2O, the table's mean clinical PS: each member's steps move with its own
+  clinical_ps: "7.8"              # cmH2O, the table's mean clinical PS: each member's steps move with its own, and start from its state there
 population:
   kind: cohort
   spec: validation/cohorts/ps-recovering.yaml
@@ -45,11 +45,11 @@ rules:
       on the ps-recovering cohort (the seed's MAPE branch compares the cohort mean with the
       table's mean).
 qois:
-  - {name: VT, unit: L, window: "240 s after the settle phase at each PS (the last 240 s of 600 s where it did not converge)", statistic: "mean expiratory VT",
+  - {name: VT, unit: L, window: "last 240 s of 600 s at each PS, each step entered from the state settled at the patient's clinical PS", statistic: "mean expiratory VT",
      manoeuvre: none, comparators: [V-5.VT]}
-  - {name: RR, unit: 1/min, window: "240 s after the settle phase at each PS (the last 240 s of 600 s where it did not converge)", statistic: "breath count per minute",
+  - {name: RR, unit: 1/min, window: "last 240 s of 600 s at each PS, each step entered from the state settled at the patient's clinical PS", statistic: "breath count per minute",
      manoeuvre: none, comparators: [V-5.RR]}
-  - {name: MV, unit: L/min, window: "240 s after the settle phase at each PS (the last 240 s of 600 s where it did not converge)", statistic: "sum of VT per minute",
+  - {name: MV, unit: L/min, window: "last 240 s of 600 s at each PS, each step entered from the state settled at the patient's clinical PS", statistic: "sum of VT per minute",
      manoeuvre: none, comparators: [V-5.MV]}
   - {name: Pplat, unit: cmH2O, window: "4 occlusions after the pattern window",
      statistic: "mean of the held plateau pressures (Pplat_hold)",

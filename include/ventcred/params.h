@@ -174,6 +174,17 @@ VC_API void vc_body_apply(vc_body_params *b, vc_lung_params *l, vc_gas_params *g
  * respiratory-centre.md gives every value's source). Drives are in
  * "excitation" units (exc, dimensionless); the oscillator's weights and
  * biases are a designed set, not the seed's (it prints none). */
+/* Soft bound of RC3's rate, 1/min (the seed's exponential is unbounded; the
+ * bounds are ours). Form 'clock': RR/(1 + (RR/VC_CENTRE_RR_MAX)^8)^(1/8),
+ * sharp enough to leave the rates RC3 was fitted on as they are, at the upper
+ * end of the rates of ventilated patients failing a weaning trial, 32.3 +- 2.3
+ * (SEM, n = 7, so SD 6.1) breaths/min, mean + 2 SD = 44.5 (Tobin et al. 1986,
+ * Am Rev Respir Dis 134:1111, abstract; credibility/model/respiratory-centre.md).
+ * Form 'landed' (the seed set): RR/(1 + (RR/VC_CENTRE_RR_MAX_LANDED)^4)^(1/4),
+ * the bound as it was before, so that the seed's patients run as they did. */
+#define VC_CENTRE_RR_MAX 45.0
+#define VC_CENTRE_RR_MAX_LANDED 60.0
+
 /* Model forms of the centre (credibility/model/respiratory-centre.md). */
 typedef enum {
   VC_CENTRE_LANDED = 0, /* the first implementation: RC8's expiratory timer sets the period, Pmus follows N_I */

@@ -22,20 +22,21 @@
  *   steady_window s of steady_duration s (1800). QoI "steady VE".
  * ps_sweep (Ann Intensive Care 2023, Table 1; comparators/annicu2023): PS at
  *   the table's steps (parameter ps, cmH2O) over PEEP (parameter peep, 7.8
- *   cmH2O), each settled (vc_settle) and then run for 'average' s (240),
- *   or for duration s (600) where the settle phase did not converge; VT, RR
- *   and MV are means over the breaths of the last 'average' s of that run
- *   (so after a converged phase, of the whole run). Then, as the comparator measured:
+ *   cmH2O). With parameter clinical_ps (cmH2O) the patient is first settled
+ *   (sim.h vc_settle) at his clinical PS, and each step starts from that
+ *   state and runs duration s (600), as the comparator's patients were
+ *   stepped from their clinical PS; a cohort spec that samples
+ *   settings.p_insp (each member's clinical PS) shifts the table's steps by
+ *   the member's PS minus clinical_ps (at least 0). Without clinical_ps each
+ *   step is settled by itself and runs 'average' s, or duration s where the
+ *   settle phase did not converge. VT, RR and MV are means over the breaths
+ *   of the run's last 'average' s (240). Then, as the comparator measured:
  *   Pplat by end-inspiratory occlusions (pplat_hold s, 0.5; breaths.h
  *   Pplat_hold, the effort present at the hold included) and P0.1 by
  *   end-expiratory occlusions (p01_hold s, 3): Paw(onset + 0.1 s) − Paw(onset)
  *   at each neural onset inside an occlusion (negative, as published);
  *   'holds' (4) of each, hold_gap s (20) apart. The model's elastic recoil
- *   and the Pmus-based P0.1 are written beside them, not compared. With
- *   parameter clinical_ps (cmH2O) and a cohort spec that samples
- *   settings.p_insp (each member's clinical PS), a member's steps are the
- *   table's shifted by its clinical PS minus clinical_ps (at least 0): each
- *   patient tested around his own PS, as the comparator was.
+ *   and the Pmus-based P0.1 are written beside them, not compared.
  * The kinds measure; the definitions' rules judge (registry.c).
  */
 #include <math.h>
@@ -421,6 +422,16 @@ static double mean_pplat_hold(const probe *p, double t0, double t1, size_t *n)
   return *n ? sum / *n : NAN;
 }
 
+/* *out: base on PS p_insp (internal units, at least 0) over PEEP peep_cm, no schedule. */
+static void ps_scenario(const vc_scenario *base, double peep_cm, double p_insp, vc_scenario *out)
+{
+  *out = *base;
+  out->n_changes = 0;
+  out->vent.mode = VC_MODE_PS;
+  out->vent.peep = peep_cm * VC_CMH2O;
+  out->vent.p_insp = fmax(0.0, p_insp);
+}
+
 int vc_kind_ps_sweep(vc_vrun *run, vc_error *err)
 {
   enum { NQ = 5 };
@@ -433,7 +444,7 @@ int vc_kind_ps_sweep(vc_vrun *run, vc_error *err)
   double ps_cm[32], peep_cm, t_long, t_avg, hold_i, hold_e, gap, nh;
   size_t nps;
   int quick = vc_vrun_quick(run);
-  vc_scenario *base = malloc(3 * sizeof *base), *b = base + 1, *s = base + 2;
+  vc_scenario *base = malloc(4 * sizeof *base), *b = base + 1, *s = base + 2, *start = base + 3;
   int rc = base ? 0 : vc_error_set(err, VC_ENOMEM, NULL, 0, 0, "out of memory");
   if (!rc) rc = vc_vrun_list(run, "ps", ps_def, 5, ps_cm, 32, &nps, err);
   if (!rc) rc = vc_vrun_num(run, "peep", 7.8, &peep_cm, err);
@@ -455,15 +466,25 @@ int vc_kind_ps_sweep(vc_vrun *run, vc_error *err)
   double offset = !rc && isfinite(clinical_cm) && base->vent.p_insp != file_ps ? base->vent.p_insp -
                   clinical_cm * VC_CMH2O : 0.0;
   vc_table t = {.ncol = 12};
+  /* with a clinical PS: every step from the state settled there */
+  int from_clinical = isfinite(clinical_cm);
+  vc_sim_stats st_clinical = {0};
+  if (!rc && from_clinical) {
+    ps_scenario(base, peep_cm, clinical_cm * VC_CMH2O + offset, b);
+    rc = vc_settle(b, start, &st_clinical, err);
+  }
   for (size_t i = 0; !rc && i < nps; i++) {
-    *b = *base;
-    b->n_changes = 0;
-    b->vent.mode = VC_MODE_PS;
-    b->vent.peep = peep_cm * VC_CMH2O;
-    b->vent.p_insp = fmax(0.0, ps_cm[i] * VC_CMH2O + offset);
-    vc_sim_stats st;
-    if ((rc = vc_settle(b, s, &st, err))) break;
-    double t_run = settled_run(&st, t_avg, t_long);
+    double ps_level = fmax(0.0, ps_cm[i] * VC_CMH2O + offset), t_run = t_long;
+    vc_sim_stats st = st_clinical;
+    if (from_clinical) {
+      *s = *start;
+      s->vent.p_insp = ps_level;
+    } else {
+      ps_scenario(base, peep_cm, ps_level, b);
+      if ((rc = vc_settle(b, s, &st, err))) break;
+      t_run = settled_run(&st, t_avg, t_long);
+    }
+    s->n_changes = 0;
     /* the comparator's manoeuvres after the window: Pplat by end-inspiratory, P0.1 by end-expiratory occlusion */
     size_t k = (size_t)nh;
     for (size_t h = 0; h < k; h++) add_hold(s, t_run + gap * (double)h, VC_CHANGE_HOLD_INSP, hold_i);

@@ -9,7 +9,8 @@
  *   τ_P·dD_CO2/dt = G_CO2·(PaCO2 + ε_chem) + G_CO2,pH·(θ_pH,a − pH_a) − D_CO2
  * Total and relative drive (RC2): D_rel = a_ch·(D_C + D_O2 + D_CO2) + b_ch + ε_D.
  * Rate (RC3): RR = RR_base + exp(k_RR,sens·D_rel)·RR_amp, bounded softly by
- *   RR_max; K_RR = (RR − RR_off)/RR_sc scales the oscillator's time.
+ *   RR_max: form 'clock' RR/(1 + (RR/RR_max)⁸)^⅛, RR_max VC_CENTRE_RR_MAX;
+ *   'landed' RR/(1 + (RR/RR_max)⁴)^¼, RR_max VC_CENTRE_RR_MAX_LANDED; K_RR = (RR − RR_off)/RR_sc scales the oscillator's time.
  * Reflexes: D_HB = S[K_PRS·(V − V_HB)] (RC4, V above FRC);
  *   D_insp = S[K_insp·[V']₊] − ½ (RC5); pharyngeal suction P_ua = R_ua·V'
  *   (the seed's "− Pmus" dropped, see the note) and D_neg = S[K_ua·[P_ua]₊] − ½
@@ -42,7 +43,6 @@
 
 #include "internal.h"
 
-#define VC_RR_MAX (60.0 / 60.0) /* 1/s, soft bound of RC3 */
 #define VC_S_CSF_CO2 0.0307     /* mmol/(L·mmHg), CO2 solubility in CSF as in plasma */
 #define VC_CLOCK_RELAX 1.0      /* 1/s, return of the clock's amplitude to 1 (λ) */
 #define VC_GATE_WIDTH 0.1       /* exc, drive below d_apnoea at which the clock's pulse is gone */
@@ -69,6 +69,16 @@ double vc_centre_r_ua(const vc_model *m, const double *y)
 }
 
 /* Relative drive D_rel at t (with its noise) and the rate RC3 asks for. */
+double vc_centre_rr_bound(const vc_centre_params *c, double r)
+{
+  if (c->form != VC_CENTRE_CLOCK) {
+    double q = r / (VC_CENTRE_RR_MAX_LANDED / 60.0), q2 = q * q;
+    return r / sqrt(sqrt(1.0 + q2 * q2));
+  }
+  double q = r / (VC_CENTRE_RR_MAX / 60.0), q2 = q * q, q4 = q2 * q2;
+  return r / sqrt(sqrt(sqrt(1.0 + q4 * q4)));
+}
+
 static double relative_drive(const vc_model *m, double t, const double *yc, double *rr)
 {
   const vc_centre_params *c = &m->centre;
@@ -77,8 +87,7 @@ static double relative_drive(const vc_model *m, double t, const double *yc, doub
   double d_rel = c->a_ch * (yc[VC_C_DC] + yc[VC_C_DO2] + yc[VC_C_DCO2]) + c->b_ch + noise;
   double e = c->k_rr_sens * d_rel;
   double r = c->rr_base + exp(e < 50.0 ? e : 50.0) * c->rr_amp;
-  double q = r / VC_RR_MAX;
-  *rr = r / sqrt(sqrt(1.0 + q * q * q * q));
+  *rr = vc_centre_rr_bound(c, r);
   return d_rel;
 }
 

@@ -43,6 +43,8 @@ void vc_vent_peep_changed(vc_model *m, double t);
 double vc_centre_pmus(const vc_model *m, const double *y, double *pmus_max, int *neural_insp);
 /* Upper-airway resistance in force (the state, or the patient's constant). */
 double vc_centre_r_ua(const vc_model *m, const double *y);
+/* RC3's rate r (1/s) under the soft bound of c's form (params.h, VC_CENTRE_RR_MAX*). */
+double vc_centre_rr_bound(const vc_centre_params *c, double r);
 /* dy/dt of the centre block; o holds the flow, Pmus and the chemoreceptor inputs. */
 void vc_centre_rhs(const vc_model *m, double t, const double *y, const vc_outputs *o, double *ydot);
 /* D_rel and the RC3 rate into o. */

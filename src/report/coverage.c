@@ -69,65 +69,125 @@ int vc_report_code_hash(const char *root, char hex[65], vc_error *err)
   return 0;
 }
 
+/* Reads the record vdir/file with the columns want[nwant] (their indices to
+ * col) and a last column code_sha256 that every row shares; *current tells
+ * whether that digest is now, the tree's. 1, with the sentence missing
+ * written, when the file is missing. */
+static int read_record(FILE *md, const char *vdir, const char *file, const char *missing, const char *const *want,
+                       size_t nwant, int *col, const char *now, vc_csv_text *t, int *current, vc_error *err)
+{
+  char path[2048];
+  snprintf(path, sizeof path, "%s/%s", vdir, file);
+  if (access(path, F_OK)) {
+    fputs(missing, md);
+    return 1;
+  }
+  int rc = vc_csv_read_text(path, t, err);
+  if (rc) return rc;
+  int ch = vc_report_column(t, "code_sha256"), ok = ch >= 0 && t->nrow > 0;
+  for (size_t k = 0; k < nwant; k++) ok &= (col[k] = vc_report_column(t, want[k])) >= 0;
+  if (!ok) {
+    char names[256] = "";
+    for (size_t k = 0; k < nwant; k++) snprintf(names + strlen(names), sizeof names - strlen(names), "%s, ", want[k]);
+    vc_csv_text_free(t);
+    return vc_error_set(err, VC_EDATA, path, 1, 1, "expected columns %scode_sha256 and a row", names);
+  }
+  const char *measured = t->cells[(size_t)ch];
+  for (size_t r = 1; r < t->nrow; r++)
+    if (strcmp(t->cells[r * t->ncol + (size_t)ch], measured)) {
+      vc_error_set(err, VC_EDATA, path, (int)r + 2, ch + 1, "rows measured on different code");
+      vc_csv_text_free(t);
+      return VC_EDATA;
+    }
+  *current = !strcmp(measured, now);
+  return 0;
+}
+
+/* "on the code with digest `d`: current|stale ..." for a record of make target what. */
+static void record_state(FILE *md, const vc_csv_text *t, int current, const char *what)
+{
+  vc_cred_escape_write(md, t->cells[t->ncol - 1]);
+  if (current) fputs("`: **current**.\n\n", md);
+  else fprintf(md, "`: **stale** (the code has changed since; run `make %s` again; the table below describes the "
+               "older code).\n\n", what);
+}
+
+/* A table cell: code-formatted or plain, escaped. */
+static void cell(FILE *md, const char *text, int code)
+{
+  if (code) vc_report_code(md, text);
+  else vc_cred_escape_write(md, text);
+}
+
 int vc_report_coverage(FILE *md, const char *root, const char *vdir, vc_error *err)
 {
   fputs("### Line coverage of the code\n\n", md);
-  char path[2048], now[65];
-  snprintf(path, sizeof path, "%s/" VC_REPORT_COVERAGE_FILE, vdir);
+  char now[65];
   int rc = vc_report_code_hash(root, now, err);
   if (rc) return rc;
   fputs("Trees the coverage belongs to:", md);
   for (size_t i = 0; i < vc_report_cov_ntrees; i++) fprintf(md, "%s `%s`", i ? "," : "", vc_report_cov_trees[i]);
   fprintf(md, "; their digest now: `%s`.\n\n", now);
-  if (access(path, F_OK)) {
-    fputs("Not measured: `" VC_REPORT_COVERAGE_FILE "` is missing from the verification results (`make coverage` "
-          "writes it).\n\n",
-          md);
-    return 0;
-  }
+  static const char *const want[] = {"file", "lines", "executed", "percent"};
+  int col[4], current;
   vc_csv_text t;
-  if ((rc = vc_csv_read_text(path, &t, err))) return rc;
-  int cf = vc_report_column(&t, "file"), cl = vc_report_column(&t, "lines"), ce = vc_report_column(&t, "executed"),
-      cp = vc_report_column(&t, "percent"), ch = vc_report_column(&t, "code_sha256");
-  if (cf < 0 || cl < 0 || ce < 0 || cp < 0 || ch < 0 || !t.nrow) {
-    vc_csv_text_free(&t);
-    return vc_error_set(err, VC_EDATA, path, 1, 1, "expected columns file, lines, executed, percent, code_sha256 and a row");
-  }
-  const char *measured = t.cells[(size_t)ch];
-  for (size_t r = 1; r < t.nrow; r++)
-    if (strcmp(t.cells[r * t.ncol + (size_t)ch], measured)) {
-      vc_error_set(err, VC_EDATA, path, (int)r + 2, ch + 1, "rows measured on different code");
-      vc_csv_text_free(&t);
-      return VC_EDATA;
-    }
-  int current = !strcmp(measured, now);
+  rc = read_record(md, vdir, VC_REPORT_COVERAGE_FILE,
+                   "Not measured: `" VC_REPORT_COVERAGE_FILE "` is missing from the verification results (`make "
+                   "coverage` writes it).\n\n",
+                   want, 4, col, now, &t, &current, err);
+  if (rc) return rc == 1 ? 0 : rc;
   fputs("Measured by `make coverage` (gcov, the unit tests against an instrumented build of the library) on the code "
         "with digest `",
         md);
-  vc_cred_escape_write(md, measured);
-  fputs(current ? "`: **current**.\n\n"
-                : "`: **stale** (the code has changed since; run `make coverage` again; the table below describes the "
-                  "older code).\n\n",
-        md);
+  record_state(md, &t, current, "coverage");
   fputs("| file | lines [1] | executed [1] | percent [%] |\n| --- | --- | --- | --- |\n", md);
   for (size_t r = 0; r < t.nrow; r++) {
     const char *const *c = (const char *const *)&t.cells[r * t.ncol];
-    int total = !strcmp(c[cf], "all");
-    if (total) {
-      fputs("| **all** | ", md);
-    } else {
-      fputs("| ", md);
-      vc_report_code(md, c[cf]);
+    int total = !strcmp(c[col[0]], "all");
+    fputs(total ? "| **all**" : "| ", md);
+    if (!total) cell(md, c[col[0]], 1);
+    for (int k = 1; k < 4; k++) {
       fputs(" | ", md);
+      cell(md, c[col[k]], 0);
     }
-    vc_cred_escape_write(md, c[cl]);
-    fputs(" | ", md);
-    vc_cred_escape_write(md, c[ce]);
-    fputs(" | ", md);
-    vc_cred_escape_write(md, c[cp]);
     fputs(" |\n", md);
   }
   fputs("\nSource: `" VC_REPORT_COVERAGE_FILE "`.\n\n", md);
+  vc_csv_text_free(&t);
+  return 0;
+}
+
+int vc_report_fuzz_replay(FILE *md, const char *root, const char *vdir, vc_error *err)
+{
+  fputs("### Fuzz corpus replay\n\n", md);
+  char now[65];
+  int rc = vc_report_code_hash(root, now, err);
+  if (rc) return rc;
+  static const char *const want[] = {"target", "corpus", "files", "outcome"};
+  int col[4], current;
+  vc_csv_text t;
+  rc = read_record(md, vdir, VC_REPORT_FUZZ_REPLAY_FILE,
+                   "Not run: `" VC_REPORT_FUZZ_REPLAY_FILE "` is missing from the verification results (`make "
+                   "fuzz-replay` writes it).\n\n",
+                   want, 4, col, now, &t, &current, err);
+  if (rc) return rc == 1 ? 0 : rc;
+  long files = 0;
+  for (size_t r = 0; r < t.nrow; r++) files += strtol(t.cells[r * t.ncol + (size_t)col[2]], NULL, 10);
+  fprintf(md, "Every file loader has a libFuzzer target (`tests/fuzz/`); `make fuzz-replay` runs each on every file "
+          "of its seed corpus once (no mutation, so the record is reproducible) under ASan and UBSan: %zu targets, "
+          "%ld files, on the code with digest `", t.nrow, files);
+  record_state(md, &t, current, "fuzz-replay");
+  fputs("| target | corpus | files [1] | outcome |\n| --- | --- | --- | --- |\n", md);
+  for (size_t r = 0; r < t.nrow; r++) {
+    const char *const *c = (const char *const *)&t.cells[r * t.ncol];
+    for (int k = 0; k < 4; k++) {
+      fputs(k ? " | " : "| ", md);
+      cell(md, c[col[k]], k < 2);
+    }
+    fputs(" |\n", md);
+  }
+  fputs("\nTime-limited fuzzing with mutation is `make fuzz` (and briefly in `make test`); its findings are not "
+        "recorded here. Source: `" VC_REPORT_FUZZ_REPLAY_FILE "`.\n\n", md);
   vc_csv_text_free(&t);
   return 0;
 }

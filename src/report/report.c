@@ -308,6 +308,7 @@ static int verification(FILE *md, const char *root, const char *vdir, vc_error *
             VC_VERIFY_SMOOTH_RTOL, VC_VERIFY_REF_MAX_STEP, ts_ms, s->vent.t_sample);
   if (!rc) rc = csv_table(md, vdir, "smoothing_study.csv", err);
   if (!rc) rc = vc_report_coverage(md, root, vdir, err);
+  if (!rc) rc = vc_report_fuzz_replay(md, root, vdir, err);
   free(s);
   return rc;
 }
