@@ -459,7 +459,7 @@ int vc_kind_ps_sweep(vc_vrun *run, vc_error *err)
     rc = vc_error_set(err, VC_ERANGE, vc_vrun_test(run)->path, vc_vrun_test(run)->kind_line, 0,
                       "ps_sweep: needs 0 < average <= duration, pplat_hold > 0, p01_hold > 0.1 s, hold_gap > p01_hold "
                       "and 1 to 32 holds");
-  double clinical_cm, file_ps = 0.0;
+  double clinical_cm = NAN, file_ps = 0.0;
   if (!rc) rc = vc_vrun_num(run, "clinical_ps", NAN, &clinical_cm, err);
   if (!rc) rc = centre_scenario(run, 1, base, &file_ps, err);
   /* a member whose cohort sets its clinical PS: every step shifted by its difference from clinical_ps */
