@@ -3,8 +3,9 @@
 # the code and every file that the manifests of reports/verification, reports/results and
 # reports/ record unchanged, or names what changed. Counted: src/, include/,
 # credibility/ranges.yaml and the build (compiler, flags, library versions) for the studies,
-# src/report/ as well for the report, and every file each run read and wrote; nothing else
-# (README.md, man/, tests/, scripts/ do not count).
+# src/report/ as well for the report, and every file each run read and wrote (for the report
+# that includes tests/: its coverage and fuzz-replay records are judged against the digest of
+# src, include and tests); nothing else (README.md, man/, scripts/ do not count).
 #
 # Then, on a copy of the tree: a changed README.md keeps it current, a changed comparator
 # does not, and the message names the comparator.
@@ -21,7 +22,7 @@ if ! check .; then
 fi
 tmp=$(mktemp -d) || exit 2
 trap 'rm -rf "$tmp"' EXIT
-cp -R src include validation comparators credibility reports README.md "$tmp/" || exit 2
+cp -R Makefile src include tests validation comparators credibility reports README.md "$tmp/" || exit 2
 echo "one more line" >>"$tmp/README.md"
 check "$tmp" >"$tmp/out1" || { cat "$tmp/out1"; echo "FAIL: a change of README.md made reports/ stale"; exit 1; }
 comparator=$(cd "$tmp" && ls comparators/*/*.csv | head -1)
