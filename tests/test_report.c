@@ -334,6 +334,17 @@ static void fuzz_replay(void **state)
   snprintf(want, sizeof want, "2 targets, 14 files, on the code with digest `%s`: **current**.", hex);
   assert_non_null(strstr(md, want));
   assert_non_null(strstr(md, "| `fuzz_yaml` | `tests/fuzz/corpus/yaml` | 8 | no crash |"));
+  /* The tree's targets are counted from tests/fuzz/, and those the record lacks named. */
+  assert_non_null(strstr(md, "The tree has 10 libFuzzer targets (`tests/fuzz/fuzz_*.c`). Not in this record: "
+                             "`tests/fuzz/fuzz_asyncdef.c`, `tests/fuzz/fuzz_breaths.c`"));
+  assert_null(strstr(md, "`tests/fuzz/fuzz_csv.c`"));
+  assert_null(strstr(md, "`tests/fuzz/fuzz_file.h`"));
+  /* The digest is read from its column wherever it stands. */
+  snprintf(csv, sizeof csv, "target,code_sha256,corpus,files [1],outcome\nfuzz_csv,%s,tests/fuzz/corpus/csv,6,ok\n", hex);
+  put(ver, "fuzz-replay.csv", csv);
+  render_with(dir, ver);
+  snprintf(want, sizeof want, "1 targets, 6 files, on the code with digest `%s`: **current**.", hex);
+  assert_non_null(strstr(md, want));
   put(ver, "fuzz-replay.csv", "target,corpus,files [1],outcome,code_sha256\nfuzz_csv,c,6,no crash,0123\n");
   render_with(dir, ver);
   assert_non_null(strstr(md, "1 targets, 6 files, on the code with digest `0123`: **stale** (the code has changed "

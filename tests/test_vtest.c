@@ -543,6 +543,40 @@ static void fault_ps_sweep(void **state)
                  "validation/patients/healthy.yaml", "rho_sed: {value: 0,", "rho_sed: {value: 0.9,");
 }
 
+/* ps_sweep with clinical_ps: the patient is settled once at his clinical PS and every step starts
+ * there, so the step at the clinical PS equals the step of a sweep that settles each level (same
+ * settled state, same run: duration = average), and a step 6 cmH2O below it, 90 s after the change,
+ * does not equal the level settled by itself (the CO2 stores are still moving). */
+static void ps_sweep_from_clinical(void **state)
+{
+  (void)state;
+  if (!vc_test_plain()) skip(); /* settle phases of minutes: the plain run only */
+  static const char def[] =
+      "ventcred: validation_test\nid: V-11\ntitle: t\nmodel: PDM\ncategory: 5\nrequirements: [AWP-C1]\n"
+      "scenarios: [validation/patients/healthy.yaml, validation/ventilators/ps10-peep5.yaml]\n"
+      "kind: ps_sweep\nparameters: {ps: \"4.8 10.8\", duration: \"90\", average: \"90\", holds: \"1\"%s}\n"
+      "population: {kind: nominal, matching: m}\n" SELF_RULES
+      "qois:\n  - {name: RR, unit: 1/min, window: w, statistic: s, manoeuvre: none, comparators: [V-11.self]}\n";
+  double rr[2][2];
+  for (int k = 0; k < 2; k++) {
+    char root[512], path[1200], text[2048];
+    make_tree(root, sizeof root);
+    snprintf(text, sizeof text, def, k ? ", clinical_ps: \"10.8\"" : "");
+    vc_test_write(root, "validation/V-11.yaml", text, path, sizeof path);
+    double x[2] = {4.8 / 1.35951, 10.8 / 1.35951}, zero[2] = {0};
+    write_band(root, "V-11", "self", "mmHg", "1/min", x, zero, zero, zero, 2);
+    vc_run_result r;
+    validate(root, "V-11", &r);
+    assert_int_equal(points_of(root, "V-11", "RR", x, rr[k], 2), 2);
+    rm_tree(root);
+  }
+  print_message("RR at PS 4.8 / 10.8: each level settled %.3f / %.3f, from the clinical PS %.3f / %.3f /min\n",
+                rr[0][0], rr[0][1], rr[1][0], rr[1][1]);
+  assert_true(rr[0][1] > 0.0);
+  assert_true(rr[0][1] == rr[1][1]);
+  assert_true(fabs(rr[1][0] - rr[0][0]) > 1e-3 * rr[0][0]);
+}
+
 /* cohort_asynchrony (V-6): PEEP removed (5 -> 0 cmH2O); the band: +-25 % of the nominal median detector
  * AI of 4 members (quick: 60 s settling, 240 s classified) on PS 15 cmH2O, of the seed's patient set
  * (validation/patients/seed: fixed, so the cohort keeps producing events while the current patients are
@@ -1104,6 +1138,7 @@ int main(void)
       cmocka_unit_test(fault_steady_shunt),
       cmocka_unit_test(fault_centre_steps),
       cmocka_unit_test(fault_ps_sweep),
+      cmocka_unit_test(ps_sweep_from_clinical),
       cmocka_unit_test(fault_cohort_asynchrony),
       cmocka_unit_test(mean_sd_points_have_no_band),
       cmocka_unit_test(passive_mechanics_closed_form),

@@ -349,7 +349,7 @@ static int run_v3_steady(vc_vrun *run, const vc_scenario *base, vc_error *err)
   if (!rc && !(t_win > 0.0 && t_win <= t_long))
     rc = vc_error_set(err, VC_ERANGE, vc_vrun_test(run)->path, vc_vrun_test(run)->kind_line, 0,
                       "centre_steps: needs 0 < steady_window <= steady_duration");
-  vc_scenario *s = malloc(2 * sizeof *s), *b = s + 1;
+  vc_scenario *s = malloc(2 * sizeof *s), *b = s ? s + 1 : NULL;
   if (!rc && !s) rc = vc_error_set(err, VC_ENOMEM, NULL, 0, 0, "out of memory");
   vc_table t = {.ncol = 4};
   for (size_t i = 0; !rc && i < c->nrow; i++) {
@@ -444,7 +444,8 @@ int vc_kind_ps_sweep(vc_vrun *run, vc_error *err)
   double ps_cm[32], peep_cm, t_long, t_avg, hold_i, hold_e, gap, nh;
   size_t nps;
   int quick = vc_vrun_quick(run);
-  vc_scenario *base = malloc(4 * sizeof *base), *b = base + 1, *s = base + 2, *start = base + 3;
+  vc_scenario *base = malloc(4 * sizeof *base);
+  vc_scenario *b = base ? base + 1 : NULL, *s = base ? base + 2 : NULL, *start = base ? base + 3 : NULL;
   int rc = base ? 0 : vc_error_set(err, VC_ENOMEM, NULL, 0, 0, "out of memory");
   if (!rc) rc = vc_vrun_list(run, "ps", ps_def, 5, ps_cm, 32, &nps, err);
   if (!rc) rc = vc_vrun_num(run, "peep", 7.8, &peep_cm, err);

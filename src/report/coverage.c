@@ -70,11 +70,12 @@ int vc_report_code_hash(const char *root, char hex[65], vc_error *err)
 }
 
 /* Reads the record vdir/file with the columns want[nwant] (their indices to
- * col) and a last column code_sha256 that every row shares; *current tells
- * whether that digest is now, the tree's. 1, with the sentence missing
- * written, when the file is missing. */
+ * col) and a column code_sha256 that every row shares (*digest, inside t);
+ * *current tells whether that digest is now, the tree's. 1, with the
+ * sentence missing written, when the file is missing. */
 static int read_record(FILE *md, const char *vdir, const char *file, const char *missing, const char *const *want,
-                       size_t nwant, int *col, const char *now, vc_csv_text *t, int *current, vc_error *err)
+                       size_t nwant, int *col, const char *now, vc_csv_text *t, const char **digest, int *current,
+                       vc_error *err)
 {
   char path[2048];
   snprintf(path, sizeof path, "%s/%s", vdir, file);
@@ -99,14 +100,15 @@ static int read_record(FILE *md, const char *vdir, const char *file, const char 
       vc_csv_text_free(t);
       return VC_EDATA;
     }
+  *digest = measured;
   *current = !strcmp(measured, now);
   return 0;
 }
 
-/* "on the code with digest `d`: current|stale ..." for a record of make target what. */
-static void record_state(FILE *md, const vc_csv_text *t, int current, const char *what)
+/* "<digest>`: current|stale ..." for a record of make target what. */
+static void record_state(FILE *md, const char *digest, int current, const char *what)
 {
-  vc_cred_escape_write(md, t->cells[t->ncol - 1]);
+  vc_cred_escape_write(md, digest);
   if (current) fputs("`: **current**.\n\n", md);
   else fprintf(md, "`: **stale** (the code has changed since; run `make %s` again; the table below describes the "
                "older code).\n\n", what);
@@ -131,15 +133,16 @@ int vc_report_coverage(FILE *md, const char *root, const char *vdir, vc_error *e
   static const char *const want[] = {"file", "lines", "executed", "percent"};
   int col[4], current;
   vc_csv_text t;
+  const char *digest;
   rc = read_record(md, vdir, VC_REPORT_COVERAGE_FILE,
                    "Not measured: `" VC_REPORT_COVERAGE_FILE "` is missing from the verification results (`make "
                    "coverage` writes it).\n\n",
-                   want, 4, col, now, &t, &current, err);
+                   want, 4, col, now, &t, &digest, &current, err);
   if (rc) return rc == 1 ? 0 : rc;
   fputs("Measured by `make coverage` (gcov, the unit tests against an instrumented build of the library) on the code "
         "with digest `",
         md);
-  record_state(md, &t, current, "coverage");
+  record_state(md, digest, current, "coverage");
   fputs("| file | lines [1] | executed [1] | percent [%] |\n| --- | --- | --- | --- |\n", md);
   for (size_t r = 0; r < t.nrow; r++) {
     const char *const *c = (const char *const *)&t.cells[r * t.ncol];
@@ -157,6 +160,29 @@ int vc_report_coverage(FILE *md, const char *root, const char *vdir, vc_error *e
   return 0;
 }
 
+#define FUZZ_DIR "tests/fuzz"
+
+/* The fuzz targets of the tree: FUZZ_DIR/fuzz_<name>.c. */
+static int fuzz_target(const char *full, const char *shown, void *ctx, vc_error *err)
+{
+  const char *base = shown + strlen(FUZZ_DIR "/");
+  size_t n = strlen(base);
+  if (strchr(base, '/') || strncmp(base, "fuzz_", 5) || n < 8 || strcmp(base + n - 2, ".c")) return 0;
+  return collect(full, shown, ctx, err);
+}
+
+/* Whether the record t has a row for target (the file name without ".c"). */
+static int recorded(const vc_csv_text *t, int col, const char *path)
+{
+  const char *base = strrchr(path, '/') + 1;
+  size_t n = strlen(base) - 2;
+  for (size_t r = 0; r < t->nrow; r++) {
+    const char *c = t->cells[r * t->ncol + (size_t)col];
+    if (strlen(c) == n && !strncmp(c, base, n)) return 1;
+  }
+  return 0;
+}
+
 int vc_report_fuzz_replay(FILE *md, const char *root, const char *vdir, vc_error *err)
 {
   fputs("### Fuzz corpus replay\n\n", md);
@@ -166,28 +192,43 @@ int vc_report_fuzz_replay(FILE *md, const char *root, const char *vdir, vc_error
   static const char *const want[] = {"target", "corpus", "files", "outcome"};
   int col[4], current;
   vc_csv_text t;
+  const char *digest;
   rc = read_record(md, vdir, VC_REPORT_FUZZ_REPLAY_FILE,
                    "Not run: `" VC_REPORT_FUZZ_REPLAY_FILE "` is missing from the verification results (`make "
                    "fuzz-replay` writes it).\n\n",
-                   want, 4, col, now, &t, &current, err);
+                   want, 4, col, now, &t, &digest, &current, err);
   if (rc) return rc == 1 ? 0 : rc;
-  long files = 0;
-  for (size_t r = 0; r < t.nrow; r++) files += strtol(t.cells[r * t.ncol + (size_t)col[2]], NULL, 10);
-  fprintf(md, "Every file loader has a libFuzzer target (`tests/fuzz/`); `make fuzz-replay` runs each on every file "
-          "of its seed corpus once (no mutation, so the record is reproducible) under ASan and UBSan: %zu targets, "
-          "%ld files, on the code with digest `", t.nrow, files);
-  record_state(md, &t, current, "fuzz-replay");
-  fputs("| target | corpus | files [1] | outcome |\n| --- | --- | --- | --- |\n", md);
-  for (size_t r = 0; r < t.nrow; r++) {
-    const char *const *c = (const char *const *)&t.cells[r * t.ncol];
-    for (int k = 0; k < 4; k++) {
-      fputs(k ? " | " : "| ", md);
-      cell(md, c[col[k]], k < 2);
+  paths tree = {0};
+  rc = vc_report_walk(root, FUZZ_DIR, FUZZ_DIR, fuzz_target, &tree, err);
+  if (!rc) qsort(tree.p, tree.n, sizeof *tree.p, by_bytes);
+  if (!rc) {
+    long files = 0;
+    for (size_t r = 0; r < t.nrow; r++) files += strtol(t.cells[r * t.ncol + (size_t)col[2]], NULL, 10);
+    fprintf(md, "The tree has %zu libFuzzer targets (`" FUZZ_DIR "/fuzz_*.c`). ", tree.n);
+    size_t missing = 0;
+    for (size_t i = 0; i < tree.n; i++)
+      if (!recorded(&t, col[0], tree.p[i])) {
+        fputs(missing++ ? ", " : "Not in this record: ", md);
+        vc_report_code(md, tree.p[i]);
+      }
+    if (missing) fputs(". ", md);
+    fprintf(md, "`make fuzz-replay` runs each on every file of its seed corpus once (no mutation, so the record is "
+            "reproducible) under ASan and UBSan: %zu targets, %ld files, on the code with digest `", t.nrow, files);
+    record_state(md, digest, current, "fuzz-replay");
+    fputs("| target | corpus | files [1] | outcome |\n| --- | --- | --- | --- |\n", md);
+    for (size_t r = 0; r < t.nrow; r++) {
+      const char *const *c = (const char *const *)&t.cells[r * t.ncol];
+      for (int k = 0; k < 4; k++) {
+        fputs(k ? " | " : "| ", md);
+        cell(md, c[col[k]], k < 2);
+      }
+      fputs(" |\n", md);
     }
-    fputs(" |\n", md);
+    fputs("\nTime-limited fuzzing with mutation is `make fuzz` (and briefly in `make test`); its findings are not "
+          "recorded here. Source: `" VC_REPORT_FUZZ_REPLAY_FILE "`.\n\n", md);
   }
-  fputs("\nTime-limited fuzzing with mutation is `make fuzz` (and briefly in `make test`); its findings are not "
-        "recorded here. Source: `" VC_REPORT_FUZZ_REPLAY_FILE "`.\n\n", md);
+  for (size_t i = 0; i < tree.n; i++) free(tree.p[i]);
+  free(tree.p);
   vc_csv_text_free(&t);
-  return 0;
+  return rc;
 }
