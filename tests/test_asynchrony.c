@@ -780,6 +780,7 @@ static void test_e2e_synchronous(void **state)
 static void test_e2e_ineffective(void **state)
 {
   (void)state;
+  if (!vc_test_full()) skip(); /* minutes under valgrind; test_e2e_synchronous and _cycling run there */
   vc_scenario *s = malloc(sizeof *s);
   async_scenario(s, SC_TRIGGER);
   e2e e;
@@ -825,6 +826,7 @@ static void test_e2e_cycling(void **state)
 static void test_e2e_high_rate(void **state)
 {
   (void)state;
+  if (!vc_test_full()) skip(); /* minutes under valgrind; test_e2e_synchronous and _cycling run there */
   vc_scenario *s = malloc(sizeof *s);
   async_scenario(s, SC_RATE);
   e2e e;
@@ -843,6 +845,7 @@ static void test_e2e_high_rate(void **state)
 static void test_e2e_converges(void **state)
 {
   (void)state;
+  if (!vc_test_full()) skip(); /* minutes under valgrind; test_e2e_synchronous and _cycling run there */
   vc_scenario *s = malloc(sizeof *s);
   for (int k = 0; k < SC_COUNT; k++) {
     e2e e6, e8;

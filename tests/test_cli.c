@@ -152,10 +152,14 @@ static void gas_exchange_commands(void **state)
     }
   }
   assert_true(lines >= 3);
-  vc_run(dir, &r, "validate", "--quick", "--out-dir", vdir, NULL);
+  /* All nine tests in the plain run; under the sanitizers and valgrind build/ventcred is not
+   * instrumented, so two minutes of its work would check nothing more: V-1 and V-2 there. */
+  int all = vc_test_plain();
+  if (all) vc_run(dir, &r, "validate", "--quick", "--out-dir", vdir, NULL);
+  else vc_run(dir, &r, "validate", "--quick", "--out-dir", vdir, "V-1", "V-2", NULL);
   if (r.status != 0 && r.status != 1) fail_msg("validate exit %d: %s", r.status, r.err);
-  static const char *const files[] = {"V-1.csv", "V-2.csv", "V-3.csv", "V-3-members.csv", "V-5.csv", "summary.csv"};
-  for (size_t i = 0; i < sizeof files / sizeof *files; i++) {
+  static const char *const files[] = {"V-1.csv", "V-2.csv", "summary.csv", "V-3.csv", "V-3-members.csv", "V-5.csv"};
+  for (size_t i = 0; i < (all ? sizeof files / sizeof *files : 3); i++) {
     char p[600];
     snprintf(p, sizeof p, "%s/%s", vdir, files[i]);
     assert_true(exists(p));

@@ -71,6 +71,7 @@ static void expect(const run_result *r, const char *text)
 static void validate_cached(void **state)
 {
   (void)state;
+  if (!vc_test_plain()) skip(); /* the work is build/ventcred's (not instrumented): the plain run only */
   char root[256];
   copy_tree(root, sizeof root);
   run_result r;
@@ -132,6 +133,7 @@ static void validate_cached(void **state)
 static void stale_outputs_removed(void **state)
 {
   (void)state;
+  if (!vc_test_plain()) skip(); /* the work is build/ventcred's (not instrumented): the plain run only */
   char root[256];
   copy_tree(root, sizeof root);
   run_result r;
@@ -178,6 +180,7 @@ static void summaries_follow_selection(void **state)
 static void verify_cached_and_report_check(void **state)
 {
   (void)state;
+  if (!vc_test_plain()) skip(); /* the work is build/ventcred's (not instrumented): the plain run only */
   char root[256];
   copy_tree(root, sizeof root);
   char vdir[512], valdir[512], out[512];

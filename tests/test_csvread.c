@@ -47,7 +47,7 @@ static void test_csv_reader_constant_memory(void **state)
   FILE *fp = fopen(path, "w");
   assert_non_null(fp);
   fputs("t [s],paw [cmH2O],flow [L/s]\n", fp);
-  const long n = 2000000;
+  const long n = vc_test_full() ? 2000000 : 200000; /* valgrind: the same loop, a tenth of the rows */
   for (long i = 0; i < n; i++) fprintf(fp, "%ld.%02ld,%ld.5,-0.%03ld\n", i / 100, i % 100, i % 40, i % 1000);
   fclose(fp);
   vc_csv_reader *r;

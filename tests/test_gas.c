@@ -531,6 +531,7 @@ static void test_fever_right_shift(void **state)
 static void test_pc_mechanics(void **state)
 {
   (void)state;
+  if (!vc_test_full()) skip(); /* a sweep of minutes under valgrind: plain and sanitizer runs */
   struct pc_case {
     const char *name;
     double ti, te, e_factor, r_factor;

@@ -194,6 +194,7 @@ static void amplitude_grows_with_drive(void **state)
 static void rate_follows_rc3(void **state)
 {
   (void)state;
+  if (!vc_test_full()) skip(); /* minutes under valgrind: plain and sanitizer runs */
   const double u[] = {0.31, 0.6, 0.8}, vol[] = {0.0, 0.9};
   for (int i = 0; i < 3; i++)
     for (int j = 0; j < 2; j++) {

@@ -6,6 +6,7 @@
  * repository root) into a scratch directory, with the committed verification
  * results and a copy of the validation results to which it adds what it needs.
  */
+#include <glob.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -335,8 +336,12 @@ static void fuzz_replay(void **state)
   assert_non_null(strstr(md, want));
   assert_non_null(strstr(md, "| `fuzz_yaml` | `tests/fuzz/corpus/yaml` | 8 | no crash |"));
   /* The tree's targets are counted from tests/fuzz/, and those the record lacks named. */
-  assert_non_null(strstr(md, "The tree has 10 libFuzzer targets (`tests/fuzz/fuzz_*.c`). Not in this record: "
-                             "`tests/fuzz/fuzz_asyncdef.c`, `tests/fuzz/fuzz_breaths.c`"));
+  glob_t g;
+  assert_int_equal(glob("tests/fuzz/fuzz_*.c", 0, NULL, &g), 0);
+  snprintf(want, sizeof want, "The tree has %zu libFuzzer targets (`tests/fuzz/fuzz_*.c`). Not in this record: "
+           "`tests/fuzz/fuzz_asyncdef.c`, `tests/fuzz/fuzz_breaths.c`", g.gl_pathc);
+  globfree(&g);
+  assert_non_null(strstr(md, want));
   assert_null(strstr(md, "`tests/fuzz/fuzz_csv.c`"));
   assert_null(strstr(md, "`tests/fuzz/fuzz_file.h`"));
   /* The digest is read from its column wherever it stands. */

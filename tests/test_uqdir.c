@@ -17,7 +17,10 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <cmocka.h>
+#include <stdio.h>
+#include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "vc_test.h"
 #include "ventcred/csv.h"
@@ -153,6 +156,7 @@ static void right_expectations_pass_and_files_are_laid_out(void **state)
 static void flipped_sign_fails(void **state)
 {
   (void)state;
+  if (!vc_test_full()) skip(); /* a UQ study of minutes under valgrind; right_expectations_pass_and_files_are_laid_out runs there */
   char root[512], v[64];
   make_tree(root, sizeof root, "gas_exchange.v_dead", "L", "+");
   vc_vresult res;
@@ -173,6 +177,7 @@ static void flipped_sign_fails(void **state)
 static void dead_space_effect_removed_fails(void **state)
 {
   (void)state;
+  if (!vc_test_full()) skip(); /* a UQ study of minutes under valgrind; right_expectations_pass_and_files_are_laid_out runs there */
   char root[512], v[64];
   make_tree(root, sizeof root, "respiratory_centre.rho_sed", "\"1\"", "-");
   vc_vresult res;
@@ -275,6 +280,38 @@ static void bad_expectations_and_parameters_refused(void **state)
   vc_test_rmdir(root);
 }
 
+/* The whole expectations file is checked before any study runs: the shipped one passes; a bad pair
+ * of a study listed after the one the definition runs is refused at its position (it was reached
+ * only when that study ran, and never when no definition ran it). */
+static void expectations_checked_before_any_run(void **state)
+{
+  (void)state;
+  FILE *f = fopen("credibility/expected-directions.yaml", "rb");
+  assert_non_null(f);
+  static char shipped[1 << 17];
+  size_t n = fread(shipped, 1, sizeof shipped, f);
+  fclose(f);
+  vc_error err;
+  vc_error_clear(&err);
+  assert_int_equal(vc_expected_directions_check_buffer("shipped", shipped, n, &err), 0);
+  static const char later[] = "      - {parameter: E_L, output: VT, expected: down, basis: s, sources: [a]}\n";
+  char buf[4096], tail[512];
+  snprintf(tail, sizeof tail, "  - study: other\n    pairs:\n%s", later);
+  snprintf(buf, sizeof buf, expected_text, "-");
+  strncat(buf, tail, sizeof buf - strlen(buf) - 1);
+  VC_ASSERT_ERROR(vc_expected_directions_check_buffer("e.yaml", buf, strlen(buf), &err), &err, VC_ERANGE, 12, 48,
+                  "down");
+  char root[512], p[1200];
+  make_tree(root, sizeof root, "gas_exchange.v_dead", "L", "-");
+  vc_test_write(root, "e.yaml", buf, p, sizeof p);
+  write_definition(root, params_ok);
+  vc_vresult res;
+  VC_ASSERT_ERROR(run_v8(root, 1, &res, &err), &err, VC_ERANGE, 12, 48, "down");
+  snprintf(p, sizeof p, "%s/out/V-8", root);
+  assert_int_equal(access(p, F_OK), -1); /* refused before the first study ran */
+  vc_test_rmdir(root);
+}
+
 /* The interval at any level: nested in the 95 % one, which is vc_uq_bootstrap_ci's. */
 static void bootstrap_interval_levels(void **state)
 {
@@ -307,6 +344,7 @@ int main(void)
       cmocka_unit_test(flipped_sign_fails),
       cmocka_unit_test(dead_space_effect_removed_fails),
       cmocka_unit_test(bad_expectations_and_parameters_refused),
+      cmocka_unit_test(expectations_checked_before_any_run),
       cmocka_unit_test(shipped_definition_runs_quick),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -406,6 +406,7 @@ static void v10_comparator(const char *root, double shift)
 static void added_test_runs_and_fails_when_wrong(void **state)
 {
   (void)state;
+  if (!vc_test_plain()) skip(); /* the work is build/ventcred's (not instrumented): the plain run only */
   char root[512], path[1200], v[32];
   make_tree(root, sizeof root);
   vc_test_write(root, "validation/V-10.yaml", v10_text, path, sizeof path);
@@ -505,6 +506,7 @@ static void fault_detected(const char *definition, const char *qoi, const char *
 static void fault_steady_shunt(void **state)
 {
   (void)state;
+  if (!vc_test_plain()) skip(); /* the work is build/ventcred's (not instrumented): the plain run only */
   fault_detected("ventcred: validation_test\nid: V-11\ntitle: t\nmodel: BPM\ncategory: 5\nrequirements: [AWP-P4]\n"
                  "scenarios: [validation/patients/healthy.yaml, validation/ventilators/vc500-peep5.yaml]\n"
                  "kind: steady_shunt\nparameters: {fio2: \"0.5\", shunt: \"0.3\"}\n"
@@ -521,6 +523,7 @@ static void fault_steady_shunt(void **state)
 static void fault_centre_steps(void **state)
 {
   (void)state;
+  if (!vc_test_plain()) skip(); /* the work is build/ventcred's (not instrumented): the plain run only */
   fault_detected("ventcred: validation_test\nid: V-11\ntitle: t\nmodel: BPM\ncategory: 5\nrequirements: [AWP-P5]\n"
                  "scenarios: [validation/patients/healthy-clock.yaml, validation/ventilators/mouthpiece.yaml]\n"
                  "kind: centre_steps\npopulation: {kind: nominal, matching: m}\n" SELF_RULES
@@ -534,6 +537,7 @@ static void fault_centre_steps(void **state)
 static void fault_ps_sweep(void **state)
 {
   (void)state;
+  if (!vc_test_plain()) skip(); /* the work is build/ventcred's (not instrumented): the plain run only */
   fault_detected("ventcred: validation_test\nid: V-11\ntitle: t\nmodel: PDM\ncategory: 5\nrequirements: [AWP-C1]\n"
                  "scenarios: [validation/patients/healthy.yaml, validation/ventilators/ps10-peep5.yaml]\n"
                  "kind: ps_sweep\nparameters: {ps: \"4.8 10.8\", duration: \"180\", average: \"90\", holds: \"1\"}\n"
@@ -619,6 +623,7 @@ static void fault_cohort_asynchrony(void **state)
 static void mean_sd_points_have_no_band(void **state)
 {
   (void)state;
+  if (!vc_test_plain()) skip(); /* the work is build/ventcred's (not instrumented): the plain run only */
   char out[512];
   vc_test_mkdtemp(out, sizeof out);
   vc_run_result r;
@@ -683,6 +688,7 @@ static void passive_mechanics_closed_form(void **state)
 static void fault_passive_mechanics(void **state)
 {
   (void)state;
+  if (!vc_test_plain()) skip(); /* the work is build/ventcred's (not instrumented): the plain run only */
   fault_detected(PASSIVE_DEF(PASSIVE_QOI("Cstat", "mL/cmH2O", "self")), "Cstat", NULL, NULL, 1, "mL/cmH2O", 0.10,
                  "validation/patients/healthy.yaml", "e_lung:\n    value: 13", "e_lung:\n    value: 34");
 }
@@ -694,6 +700,7 @@ static void fault_passive_mechanics(void **state)
 static void fault_emergent_behaviours(void **state)
 {
   (void)state;
+  if (!vc_test_plain()) skip(); /* the work is build/ventcred's (not instrumented): the plain run only */
   fault_detected("ventcred: validation_test\nid: V-11\ntitle: t\nmodel: PDM\ncategory: 6\nrequirements: [AWP-P2]\n"
                  "scenarios: [validation/scenarios/v9-autopeep-copd.yaml, validation/scenarios/v9-autopeep-healthy.yaml"
                  REPEAT16(", validation/scenarios/v9-autopeep-healthy.yaml") "]\n"

@@ -88,4 +88,12 @@ VC_API int vc_validate_summaries(const vc_vresult *res, size_t n, const char *ou
  * the same id, or an id that differs from the file name: VC_EKEY. */
 VC_API int vc_vtest_load_all(const char *root, vc_vtest ***tests, size_t *n, vc_error *err);
 
+/* Checks an expected-directions document (kind uq_directions' parameter
+ * 'expected', 'ventcred: expected-directions') of size bytes, named name in
+ * messages: its kind, its studies (each a study name and pairs) and every
+ * pair (parameter, output, expected +, -, none or not stated, basis,
+ * sources), as the kind checks them before its first run. Whether the names
+ * are those of the studies is checked when the kind loads each study. */
+VC_API int vc_expected_directions_check_buffer(const char *name, const char *text, size_t size, vc_error *err);
+
 #endif

@@ -30,6 +30,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ventcred/registry.h"
 #include "ventcred/table.h"
 #include "ventcred/uq.h"
 #include "ventcred/yaml.h"
@@ -85,6 +86,62 @@ static int sources(const vc_yaml_node *pair, char *buf, size_t size, vc_error *e
   return rc;
 }
 
+/* The fields of an expected pair: parameter and output (their nodes, for
+ * messages), the sign, its basis and its "; "-joined sources into src. */
+static int parse_pair(const vc_yaml_node *p, const vc_yaml_node **pn, const char **pname, const vc_yaml_node **on,
+                      const char **oname, int *sign, const char **basis, char *src, size_t size, vc_error *err)
+{
+  const vc_yaml_node *en, *bn;
+  int rc;
+  if ((rc = vc_yaml_expect(p, VC_YAML_MAPPING, err)) || (rc = vc_yaml_require(p, "parameter", pn, err)) ||
+      (rc = vc_yaml_string(*pn, pname, err)) || (rc = vc_yaml_require(p, "output", on, err)) ||
+      (rc = vc_yaml_string(*on, oname, err)) || (rc = vc_yaml_require(p, "expected", &en, err)) ||
+      (rc = vc_yaml_enum(en, sign_words, 4, sign, err)) || (rc = vc_yaml_require(p, "basis", &bn, err)) ||
+      (rc = vc_yaml_string(bn, basis, err)))
+    return rc;
+  return sources(p, src, size, err);
+}
+
+/* The document's kind and its list of studies into *studies, every study
+ * (study, pairs) and every pair checked, before any run. */
+static int check_expected(const vc_yaml_node *root, const vc_yaml_node **studies, vc_error *err)
+{
+  const vc_yaml_node *n;
+  const char *kind;
+  int rc = vc_yaml_require(root, "ventcred", &n, err);
+  if (!rc) rc = vc_yaml_string(n, &kind, err);
+  if (!rc && strcmp(kind, "expected-directions"))
+    rc = vc_error_set(err, VC_EKEY, n->file, n->line, n->column, "expected 'ventcred: expected-directions'");
+  if (!rc) rc = vc_yaml_require(root, "studies", studies, err);
+  if (!rc) rc = vc_yaml_expect(*studies, VC_YAML_SEQUENCE, err);
+  char src[4096];
+  for (size_t i = 0; !rc && i < (*studies)->n; i++) {
+    const vc_yaml_node *st = (*studies)->child[i], *name, *pairs;
+    const char *id;
+    if ((rc = vc_yaml_expect(st, VC_YAML_MAPPING, err)) || (rc = vc_yaml_require(st, "study", &name, err)) ||
+        (rc = vc_yaml_string(name, &id, err)) || (rc = vc_yaml_require(st, "pairs", &pairs, err)) ||
+        (rc = vc_yaml_expect(pairs, VC_YAML_SEQUENCE, err)))
+      break;
+    for (size_t k = 0; !rc && k < pairs->n; k++) {
+      const vc_yaml_node *pn, *on;
+      const char *pname, *oname, *basis;
+      int sign;
+      rc = parse_pair(pairs->child[k], &pn, &pname, &on, &oname, &sign, &basis, src, sizeof src, err);
+    }
+  }
+  return rc;
+}
+
+int vc_expected_directions_check_buffer(const char *name, const char *text, size_t size, vc_error *err)
+{
+  vc_yaml_doc *doc = NULL;
+  const vc_yaml_node *studies;
+  int rc = vc_yaml_load_buffer(name, text, size, &doc, err);
+  if (!rc) rc = check_expected(vc_yaml_root(doc), &studies, err);
+  vc_yaml_destroy(&doc);
+  return rc;
+}
+
 /* Judges every pair of study st (results res[st->samples], values x) against
  * pairs; appends the rows to tab and the counts to *c. With res NULL it only
  * checks the pairs against the study (before the run). */
@@ -97,15 +154,10 @@ static int judge_study(const vc_uq_study *st, const double *x, const vc_uq_resul
   int rc = col && y && seen ? 0 : vc_error_set(err, VC_ENOMEM, NULL, 0, 0, "out of memory");
   char src[4096];
   for (size_t i = 0; !rc && i < pairs->n; i++) {
-    const vc_yaml_node *p = pairs->child[i], *pn, *on, *en, *bn;
+    const vc_yaml_node *p = pairs->child[i], *pn, *on;
     const char *pname, *oname, *basis;
     int sign;
-    if ((rc = vc_yaml_expect(p, VC_YAML_MAPPING, err)) || (rc = vc_yaml_require(p, "parameter", &pn, err)) ||
-        (rc = vc_yaml_string(pn, &pname, err)) || (rc = vc_yaml_require(p, "output", &on, err)) ||
-        (rc = vc_yaml_string(on, &oname, err)) || (rc = vc_yaml_require(p, "expected", &en, err)) ||
-        (rc = vc_yaml_enum(en, sign_words, 4, &sign, err)) || (rc = vc_yaml_require(p, "basis", &bn, err)) ||
-        (rc = vc_yaml_string(bn, &basis, err)) || (rc = sources(p, src, sizeof src, err)))
-      break;
+    if ((rc = parse_pair(p, &pn, &pname, &on, &oname, &sign, &basis, src, sizeof src, err))) break;
     size_t j = index_of(pname, st->param[0].name, sizeof st->param[0], d);
     size_t k = index_of(oname, st->output[0].name, sizeof st->output[0], st->noutputs);
     if (k == st->noutputs) {
@@ -248,18 +300,9 @@ int vc_kind_uq_directions(vc_vrun *run, vc_error *err)
   char file[1200];
   snprintf(file, sizeof file, "%s/%s", vc_vrun_root(run), pe->text);
   vc_yaml_doc *doc = NULL;
-  const vc_yaml_node *root = NULL, *studies = NULL, *n;
-  const char *kind;
+  const vc_yaml_node *studies = NULL;
   rc = vc_yaml_load(file, &doc, err);
-  if (!rc) {
-    root = vc_yaml_root(doc);
-    rc = vc_yaml_require(root, "ventcred", &n, err);
-    if (!rc) rc = vc_yaml_string(n, &kind, err);
-    if (!rc && strcmp(kind, "expected-directions"))
-      rc = vc_error_set(err, VC_EKEY, n->file, n->line, n->column, "expected 'ventcred: expected-directions'");
-    if (!rc) rc = vc_yaml_require(root, "studies", &studies, err);
-    if (!rc) rc = vc_yaml_expect(studies, VC_YAML_SEQUENCE, err);
-  }
+  if (!rc) rc = check_expected(vc_yaml_root(doc), &studies, err);
   /* The paths first, so that a bad list is refused before any run. */
   char path[MAX_STUDIES][1024];
   size_t nst = 0;
