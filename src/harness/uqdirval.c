@@ -47,19 +47,12 @@ typedef struct tally {
   size_t contradicted, confirmed, signed_pairs, judged_with_interval, signed_with_interval;
 } tally;
 
-/* The 'pairs' of study name in the expected-directions document (NULL: none). */
-static const vc_yaml_node *pairs_of(const vc_yaml_node *studies, const char *name, vc_error *err, int *rc)
+/* The 'pairs' of study name in the expected-directions document that
+ * check_expected accepted (NULL: none). */
+static const vc_yaml_node *pairs_of(const vc_yaml_node *studies, const char *name)
 {
-  for (size_t i = 0; i < studies->n; i++) {
-    const vc_yaml_node *s = studies->child[i], *n, *p;
-    const char *id;
-    if ((*rc = vc_yaml_expect(s, VC_YAML_MAPPING, err)) || (*rc = vc_yaml_require(s, "study", &n, err)) ||
-        (*rc = vc_yaml_string(n, &id, err)))
-      return NULL;
-    if (strcmp(id, name)) continue;
-    if ((*rc = vc_yaml_require(s, "pairs", &p, err)) || (*rc = vc_yaml_expect(p, VC_YAML_SEQUENCE, err))) return NULL;
-    return p;
-  }
+  for (size_t i = 0; i < studies->n; i++)
+    if (!strcmp(vc_yaml_get(studies->child[i], "study")->text, name)) return vc_yaml_get(studies->child[i], "pairs");
   return NULL;
 }
 
@@ -239,7 +232,7 @@ static int run_study(vc_vrun *run, const char *path, size_t N, double level, con
   vc_uq_result *res = NULL;
   int rc = st ? vc_uq_study_load(file, st, err) : vc_error_set(err, VC_ENOMEM, NULL, 0, 0, "out of memory");
   const vc_yaml_node *pairs = NULL;
-  if (!rc && !(pairs = pairs_of(studies, st->name, err, &rc)) && !rc)
+  if (!rc && !(pairs = pairs_of(studies, st->name)))
     rc = vc_error_set(err, VC_EKEY, studies->file, studies->line, studies->column,
                       "no expected directions for study %s (%s)", st->name, path);
   if (!rc) rc = judge_study(st, NULL, NULL, pairs, level, tab, c, err);
